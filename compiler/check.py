@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from . import model
+from . import check_aero, model
 from .diagnostics import Note, Sink
 
 # A constant quaternion is normalized at compile time if its norm is this close to 1 (four printed
@@ -25,16 +25,26 @@ def check(world: model.Model, sink: Sink) -> None:
     for query in world.queries:
         _query(world, query, sink)
         if query.kind in MOTION_QUERIES:
-            _twists_known(world, query, sink, query.of, query.relative_to)
+            _twists_known(world, f"query '{query.name}'", query.span, sink, query.of, query.relative_to)
         if query.kind == "relative_wind":
             earth = world.earth_frame()
             if earth is None:
                 sink.error("E323", f"query '{query.name}' needs the Earth-fixed frame that winds are relative to: write 'earth FRAME' in the world block",
                            query.span, Note("without it, the single frame with 'ellipsoid wgs84' is the Earth frame; this world has none or several"))
             else:
-                _twists_known(world, query, sink, query.of, earth)
+                _twists_known(world, f"query '{query.name}'", query.span, sink, query.of, earth)
         if query.kind in ("wind", "relative_wind") and not world.winds:
             sink.warning("W501", f"query '{query.name}' asks for the wind of a world without wind fields: it is always zero", query.span)
+    for aero in world.aeros:
+        check_aero.aero(world, aero, sink)
+        earth = world.earth_frame()
+        if earth is None:
+            sink.error("E323", f"aero element '{aero.name}' needs the Earth-fixed frame that winds are relative to: write 'earth FRAME' in the world block",
+                       aero.span, Note("the air velocity at each strip is the wind minus the strip's velocity relative to that frame"))
+        else:
+            _twists_known(world, f"aero element '{aero.name}'", aero.span, sink, aero.name, earth)
+    for surface in world.surfaces:
+        check_aero.surface(surface, sink)
 
 
 MOTION_QUERIES = ("velocity", "angular_velocity", "twist")
@@ -53,8 +63,9 @@ def twist_lca(world: model.Model, a: str, b: str) -> str:
     return next(name for name in twist_chain(world, a) if name in above_b)
 
 
-def _twists_known(world: model.Model, query: model.Query, sink: Sink, subject: str, reference: str) -> None:
-    """Every frame between the query's frames and their common twist ancestor needs its twist."""
+def _twists_known(world: model.Model, who: str, span, sink: Sink, subject: str, reference: str) -> None:
+    """Every frame between `subject` and `reference` and their common twist ancestor needs its twist
+    (`who` needs it: "query 'q'", "aero element 'A'")."""
     top = twist_lca(world, subject, reference)
     for end in (subject, reference):
         for name in twist_chain(world, end):
@@ -67,8 +78,8 @@ def _twists_known(world: model.Model, query: model.Query, sink: Sink, subject: s
                 word = which.replace("_", " ")
                 why = ("its twist parent is not its pose parent" if frame.twist_parent != frame.pose_parent
                        else f"its {'position' if which == 'velocity' else 'orientation'} is an input")
-                sink.error("E406", f"query '{query.name}' needs the {word} of '{name}' relative to its twist parent '{frame.twist_parent}', which is not declared ({why})",
-                           query.span, Note(f"declare '{which} input in FRAME' or '{which} zero' in frame '{name}'", frame.span))
+                sink.error("E406", f"{who} needs the {word} of '{name}' relative to its twist parent '{frame.twist_parent}', which is not declared ({why})",
+                           span, Note(f"declare '{which} input in FRAME' or '{which} zero' in frame '{name}'", frame.span))
 
 
 def _cycles(world: model.Model, sink: Sink, attribute: str, code: str, what: str, explicit_only: bool = False) -> None:

@@ -69,8 +69,9 @@ def command_build(args) -> int:
     if args.depfile:
         # For build systems: the generated files depend on the .world file and on the files it names.
         folder = Path(args.file).resolve().parent
-        inputs = [Path(args.file).resolve()] + [(folder / w.parameters["file"].text).resolve()
-                                                 for w in result.value.winds if "file" in w.parameters]
+        named = [w.parameters["file"].text for w in result.value.winds if "file" in w.parameters]
+        named += [s.geometry for s in result.value.surfaces if s.geometry is not None]
+        inputs = [Path(args.file).resolve()] + [(folder / name).resolve() for name in dict.fromkeys(named)]
         targets = " ".join(_make_escape(str((output / name).resolve())) for name in sorted(files))
         text = f"{targets}: " + " ".join(_make_escape(str(p)) for p in inputs) + "\n"
         Path(args.depfile).write_text(text)
@@ -179,6 +180,11 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_ENVIRONMENT
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:
+        # The reader went away (`worldc describe X | head`): not an error of worldc. Python would
+        # report the pipe again when it flushes stdout at exit; point stdout at nothing first.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
     except Exception as error:  # a bug in worldc, not a user mistake
         print(f"worldc: internal error: {type(error).__name__}: {error}", file=sys.stderr)
         print("This is a bug in worldc; please report it with the input file. Set WORLDC_DEBUG=1 for the traceback.", file=sys.stderr)

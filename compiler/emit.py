@@ -44,15 +44,16 @@ def emit_world(plan) -> dict[str, str]:
 def write_files(directory: Path, files: dict[str, str]) -> list[Path]:
     """Write each file whose bytes differ from what is there; returns the paths written."""
     directory.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name in sorted(files):
-        path = directory / name
-        data = files[name].encode("ascii")
-        if path.exists() and path.read_bytes() == data:
-            continue
-        path.write_bytes(data)
-        written.append(path)
-    return written
+    return [directory / name for name in sorted(files) if write_bytes(directory / name, files[name].encode("ascii"))]
+
+
+def write_bytes(path: Path, data: bytes) -> bool:
+    """Write `data` unless the file already holds exactly these bytes; True if it was written."""
+    if path.exists() and path.read_bytes() == data:
+        return False
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(data)
+    return True
 
 
 def _check_text(template: str, text: str) -> None:

@@ -1,4 +1,4 @@
-"""`worldc graph`: the pose tree and the twist tree of a world as Graphviz .dot, or .svg through `dot`."""
+"""`worldc graph`: the pose tree and the twist tree of a world as Graphviz .dot, or .svg or .png through `dot`."""
 
 from __future__ import annotations
 
@@ -16,12 +16,15 @@ def write_graph(world_plan, output: Path) -> None:
     if suffix == ".dot":
         emit.write_files(output.parent, {output.name: text})
         return
-    if suffix != ".svg":
-        raise UserError(f"{output}: error: the output of 'graph' ends in .dot or .svg")
+    if suffix not in (".svg", ".png"):
+        raise UserError(f"{output}: error: the output of 'graph' ends in .dot, .svg or .png")
     dot = shutil.which("dot")
     if dot is None:
-        raise EnvironmentFailure("'dot' not found: install Debian's graphviz to write SVG (or write .dot)")
-    done = subprocess.run([dot, "-Tsvg"], input=text, capture_output=True, text=True)
+        raise EnvironmentFailure(f"'dot' not found: install Debian's graphviz to write {suffix[1:].upper()} (or write .dot)")
+    done = subprocess.run([dot, "-T" + suffix[1:]], input=text.encode("utf-8"), capture_output=True)
     if done.returncode != 0:
-        raise EnvironmentFailure("graphviz failed: " + done.stderr.strip())
-    emit.write_files(output.parent, {output.name: done.stdout})
+        raise EnvironmentFailure("graphviz failed: " + done.stderr.decode("utf-8", "replace").strip())
+    if suffix == ".svg":
+        emit.write_files(output.parent, {output.name: done.stdout.decode("utf-8")})
+    else:
+        emit.write_bytes(output, done.stdout)

@@ -124,6 +124,7 @@ class Query:
     name: str
     span: Span
     kind: str  # pose | position | orientation | velocity | angular_velocity | twist | wrench | wind | relative_wind
+    #            | delta_wrench | mean_wind (of an aero element) | circulation | angle_of_attack (of a surface)
     of: str
     of_span: Span
     at: Coordinates | None  # a point given in OF's coordinates, for position queries
@@ -176,6 +177,48 @@ class Wind:
 
 
 @dataclass(frozen=True)
+class Section:
+    """One section of a lifting surface: its quarter-chord point in the aero element's coordinates [m],
+    chord [m] and twist [rad, leading edge up]."""
+
+    point: tuple[float, float, float]
+    chord: float
+    twist: float
+    span: Span  # of the section line, or of the geometry file's name for a section read from it
+    where: str  # 'line 12 of "wing.sections"' for a section from a file, '' for an inline one
+
+
+@dataclass(frozen=True)
+class Surface:
+    """`surface NAME : AERO`: spanwise strips of one lifting surface, from one tip to the other."""
+
+    name: str
+    span: Span
+    aero: str
+    aero_span: Span
+    sections: tuple[Section, ...]
+    lift_slope: float  # section lift slope a0 [1/rad]
+    zero_lift_angle: float  # [rad]
+    stations: int  # strips (horseshoe vortices) of the surface
+    stations_span: Span | None
+    spacing: str  # cosine | uniform
+    index: int
+    geometry: str | None = None  # the sections file as written, if the sections come from one
+
+
+@dataclass(frozen=True)
+class Aero:
+    """`aero NAME : FRAME`: a lifting-line element. It is also a frame, fixed in FRAME, whose origin is
+    the moment reference point and whose axes carry the surfaces' geometry and the results."""
+
+    name: str
+    span: Span
+    density: WindParameter  # air density [kg/m^3], constant or input
+    wake: str  # fixed (trailing legs along -x of the element) | aligned (along the mean flow, each step)
+    index: int
+
+
+@dataclass(frozen=True)
 class Model:
     name: str
     name_span: Span
@@ -184,11 +227,19 @@ class Model:
     queries: tuple[Query, ...]
     by_name: dict[str, Frame] = field(default_factory=dict, compare=False, hash=False, repr=False)
     winds: tuple[Wind, ...] = ()
+    aeros: tuple[Aero, ...] = ()
+    surfaces: tuple[Surface, ...] = ()
     earth: str | None = None  # the frame winds are relative to ('earth FRAME' in the world block)
     earth_span: Span | None = None
 
     def frame(self, name: str) -> Frame | None:
         return self.by_name.get(name)
+
+    def aero(self, name: str) -> Aero | None:
+        return next((a for a in self.aeros if a.name == name), None)
+
+    def surfaces_of(self, aero: str) -> tuple[Surface, ...]:
+        return tuple(s for s in self.surfaces if s.aero == aero)
 
     def earth_frame(self) -> str | None:
         """The frame winds are relative to: 'earth FRAME', else the single WGS-84 frame, else None."""

@@ -20,6 +20,8 @@ GRAMMAR = Path(__file__).resolve().parent.parent / "dsl" / "world.lark"
 
 # Larger files are refused before parsing: a scenario is text written by people, and this bounds time and memory.
 MAX_BYTES = 64 * 1024 * 1024
+# The property of each declaration kind that names a file to read.
+FILE_PROPERTIES = {"wind": "file", "surface": "geometry"}
 
 TOKEN_NAMES = {
     "WORD": "a name",
@@ -100,15 +102,17 @@ def parse_source(source: Source, sink: Sink) -> syntax.File | None:
 
 
 def _attachments(source: Source, declarations) -> dict[str, bytes | str]:
-    """Read the files that wind declarations name (`file "grid.txt"`), relative to the .world file."""
+    """Read the files that declarations name, relative to the .world file: wind grids (`file "grid.txt"`)
+    and surface sections (`geometry "wing.sections"`)."""
     folder = Path(source.path).parent
     found: dict[str, bytes | str] = {}
     for decl in declarations:
-        if decl.kind.text != "wind":
+        key = FILE_PROPERTIES.get(decl.kind.text)
+        if key is None:
             continue
         for prop in decl.properties:
             for arg in prop.args:
-                if prop.name.text == "file" and isinstance(arg, syntax.String) and arg.text not in found:
+                if prop.name.text == key and isinstance(arg, syntax.String) and arg.text not in found:
                     path = folder / arg.text
                     try:
                         data = path.read_bytes()

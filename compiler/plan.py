@@ -14,10 +14,11 @@ becomes one member computed once.
 
 from __future__ import annotations
 
+import dataclasses
 import heapq
 from dataclasses import dataclass
 
-from . import cpp, model, plan_wind
+from . import cpp, model, plan_aero, plan_wind
 from .model import ROOT
 
 INPUT_TYPES = {
@@ -153,13 +154,24 @@ class Plan:
     twists: tuple[Member, ...]
     twist_updates: tuple[Assignment, ...]
     winds: tuple[plan_wind.WindBinding, ...]
+    aeros: tuple[plan_aero.AeroBinding, ...]
+    surfaces: tuple[plan_aero.SurfacePlan, ...]
     wind_data: tuple[plan_wind.WindBinding, ...]  # the gridded ones, whose data the source defines
     includes: tuple[str, ...]
     queries: tuple[QueryPlan, ...]
 
     @property
+    def step_reads_inputs(self) -> bool:
+        """Whether View::step reads its argument (if not, the template marks it unused)."""
+        lines = [a.value for e in self.edge_updates for a in e.assignments]
+        lines += [a.value for a in self.composite_updates + self.query_updates + self.twist_updates]
+        lines += [line for w in self.winds for line in w.per_step] + [line for a in self.aeros for line in a.per_step]
+        return any("inputs." in line for line in lines)
+
+    @property
     def member_initializers(self) -> str:
-        return ", ".join(f"{w.member}({w.initializer})" for w in self.winds if w.initializer)
+        return ", ".join([f"{w.member}({w.initializer})" for w in self.winds if w.initializer]
+                         + [f"{a.member}({a.initializer})" for a in self.aeros])
 
 
 @dataclass(frozen=True)
@@ -467,7 +479,10 @@ class _Planner:
         order = self._tree_order()
         frames = [FramePlan(ROOT, cpp.tag(ROOT), "the implicit root", "", "", False, 0, False)]
         for frame in order:
-            frames.append(FramePlan(frame.name, cpp.tag(frame.name), _summary(frame), frame.pose_parent,
+            summary = _summary(frame)
+            if self.world.aero(frame.name) is not None:
+                summary = "aero element, " + summary
+            frames.append(FramePlan(frame.name, cpp.tag(frame.name), summary, frame.pose_parent,
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
         groups, defaults, columns, checks, edges, edge_init, updates = self._inputs(order)
         winds = []
@@ -481,10 +496,14 @@ class _Planner:
                 columns.append(Column(column, unit, f"{meaning} (wind '{wind.name}')", f"inputs.{column}"))
                 check = {"positive": "check_positive", "nonnegative": "check_nonnegative"}.get(domain, "check_finite")
                 checks.append(Check(f"worldc::{check}(inputs.{column}, {cpp.string(wind.name)}, {cpp.string(field)}, status)"))
+        self.aero_bindings = {a.name: self._aero_binding(a) for a in self.world.aeros}
         queries = [self._query(q) for q in self.world.queries]
+        aeros = [self._aero_step(a, groups, columns, checks) for a in self.world.aeros]
         includes = ["worldc/geodesy.hpp", "worldc/make.hpp", "worldc/motion.hpp", "worldc/status.hpp", "worldc/transform.hpp",
                     "worldc/transport_rate.hpp", "worldc/typed.hpp", "worldc/version.hpp"]
         includes += sorted({w.header for w in winds})
+        if aeros:
+            includes += ["worldc/aero/lifting_line.hpp", "worldc/aero/spanwise.hpp"]
         stem = self.world.name
         return Plan(
             world=self.world.name,
@@ -512,6 +531,8 @@ class _Planner:
             twists=tuple(self.twist_members),
             twist_updates=tuple(self.twist_updates),
             winds=tuple(winds),
+            aeros=tuple(aeros),
+            surfaces=tuple(s for a in aeros for s in a.surfaces),
             wind_data=tuple(w for w in winds if w.data_name),
             includes=tuple(includes),
             queries=tuple(queries),
@@ -602,6 +623,8 @@ class _Planner:
         return member, "", (), (), ""
 
     def _query(self, query: model.Query) -> QueryPlan:
+        if query.kind in ("aero_wrench", "delta_wrench", "mean_wind", "circulation", "angle_of_attack"):
+            return self._aero_query(query)
         if query.kind in ("wind", "relative_wind"):
             return self._wind_query(query)
         if query.kind in ("velocity", "angular_velocity", "twist"):
@@ -725,6 +748,83 @@ class _Planner:
         body = lines + [f"return {return_type}(w);"]
         columns = _vector_columns(name, "r", "", "m/s", what)
         return QueryPlan(name, description, return_type, f"{name}_type", parameter, tuple(body), variables, argument_columns, argument, columns)
+
+    def _aero_binding(self, element: model.Aero) -> plan_aero.AeroBinding:
+        name = element.name
+        return plan_aero.bind(element, self.world.surfaces_of(name), self._name(f"aero_{name}"), self._name(f"aero_wind_{name}"))
+
+    def _aero_step(self, element: model.Aero, groups, columns, checks) -> plan_aero.AeroBinding:
+        """Each step of an aero element's lifting line: the wind of every field at each control point and
+        the element's twist relative to the Earth frame, then the solves in the full and the mean flow."""
+        name = element.name
+        binding = self.aero_bindings[name]
+        lines = [f"for (std::size_t i = 0; i < {binding.strips}; ++i) {{"]
+        if self.world.winds:
+            lines += [f"    const worldc::Vec3& p = {binding.member}.strip(i).control_point;", "    worldc::Vec3 w = worldc::Vec3::Zero();"]
+        for wind in self.world.winds:
+            pose = self._relative(name, wind.frame)
+            local = "p" if pose.identity else f"{pose.expr}.apply(p)"
+            lines.append(f"    w += {self._rotation(name, wind.frame)}{_wind_member(wind.name)}.at({local});  // wind '{wind.name}'")
+        lines += [f"    {binding.winds_member}[i] = {'w' if self.world.winds else 'worldc::Vec3::Zero()'};", "}"]
+        top = self._twist_lca(name, self.earth)
+        if top == self.earth:  # the element's own twist, already at its origin
+            twist = self._twist(top, name) or "worldc::Twist()"
+        else:
+            _, twist = self._point_velocity(name, self.earth, self._origin(top, name))
+        rotate = self._rotation(name, top)
+        motion = twist if not rotate else f"{twist}.rotated({rotate[:-3]})"
+        density = element.density
+        if density.kind == "input":
+            groups.append(InputGroup(name, (Field("double", "density", "air density [kg/m^3]"),)))
+            columns.append(Column(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", f"inputs.{name}.density"))
+            checks.append(Check(f"worldc::check_positive(inputs.{name}.density, {cpp.string(name)}, {cpp.string('density')}, status)"))
+            value = f"inputs.{name}.density"
+        else:
+            value = cpp.double(density.values[0])
+        lines.append(f"{binding.member}.step({binding.winds_member}, {motion}, {value});")
+        return dataclasses.replace(binding, per_step=tuple(lines))
+
+    def _aero_query(self, query: model.Query) -> QueryPlan:
+        """Results of the last step's lifting-line solve: the wrenches and the mean wind of an element,
+        or the spanwise circulation and effective angle of attack of one surface."""
+        name = query.name
+        if query.kind in ("circulation", "angle_of_attack"):
+            surface = next(s for s in self.world.surfaces if s.name == query.of)
+            binding = self.aero_bindings[surface.aero]
+            plan = next(s for s in binding.surfaces if s.name == surface.name)
+            return_type = f"worldc::aero::Spanwise<{plan.tag}, {plan.stations}>"
+            source, unit, what = {"circulation": ("circulation", "m^2/s", "circulation"),
+                                  "angle_of_attack": ("alpha_effective", "rad", "effective angle of attack")}[query.kind]
+            index = "i" if plan.offset == 0 else f"{plan.offset} + i"
+            body = (f"{return_type} r;",
+                    f"for (std::size_t i = 0; i < {plan.stations}; ++i) {{",
+                    f"    r.set(i, {binding.member}.strip({index}).control_point, {binding.member}.full().{source}[{index}]);",
+                    "}",
+                    "return r;")
+            description = f"{what} of each strip of surface '{surface.name}' in the full flow, from its first section to its last"
+            columns = tuple(Column(f"{name}.{k + 1}", unit, f"{what} of strip {k + 1} of {plan.stations}", f"r.value({k})")
+                            for k in range(plan.stations))
+            return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "", columns)
+        element, axes = query.of, query.in_frame
+        binding = self.aero_bindings[element]
+        rotate = self._rotation(axes, element)
+        if query.kind == "mean_wind":
+            return_type = f"worldc::WindAt<{cpp.tag(element)}, {cpp.tag(axes)}>"
+            body = (f"return {return_type}({rotate}{binding.member}.mean_wind());",)
+            description = f"mean wind over the strips of aero element '{element}' (strip-area weighted), in {axes} axes"
+            return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "",
+                             _vector_columns(name, "r", "", "m/s", "mean wind"))
+        return_type = f"worldc::WrenchAt<{cpp.tag(element)}, {cpp.tag(axes)}>"
+        wrench, what, description = {
+            "delta_wrench": (f"{binding.member}.delta()", "delta ", "wrench of the full flow minus that of the mean flow"),
+            "aero_wrench": (f"{binding.member}.full().wrench", "", "wrench of the full flow"),
+        }[query.kind]
+        value = wrench if not rotate else f"{wrench}.rotated({rotate[:-3]})"
+        body = (f"return {return_type}({value});",)
+        description += f" on aero element '{element}', at O_{element}, in {axes} axes"
+        outputs = (_vector_columns(name, "r.force()", ".force", "N", f"{what}force")
+                   + _vector_columns(name, "r.moment()", ".moment", "N.m", f"{what}moment about O_{element}"))
+        return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "", outputs)
 
     def _wrench_query(self, query: model.Query) -> QueryPlan:
         """A wrench given in A's axes at A's origin or at a point of A, moved to O_B, in C axes."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import re
 
-from . import model, syntax
+from . import model, resolve_aero, syntax
 from .cpp import RESERVED_WORDS
 from .diagnostics import Note, Sink, Span, suggest
 from .units import KIND_OF_UNIT, UNITS, describe_kind
@@ -18,7 +18,10 @@ from .units import KIND_OF_UNIT, UNITS, describe_kind
 DECLARATION_KINDS = syntax.DECLARATION_KEYWORDS
 WORLD_PROPERTIES = ("earth",)
 FRAME_PROPERTIES = ("position", "orientation", "twist_parent", "ellipsoid", "velocity", "angular_velocity")
-QUERY_KINDS = ("pose", "position", "orientation", "velocity", "angular_velocity", "twist", "wrench", "wind", "relative_wind")
+QUERY_KINDS = ("pose", "position", "orientation", "velocity", "angular_velocity", "twist", "wrench", "wind", "relative_wind",
+               "aero_wrench", "delta_wrench", "mean_wind", "circulation", "angle_of_attack")
+AERO_QUERIES = ("aero_wrench", "delta_wrench", "mean_wind")  # of an aero element
+SURFACE_QUERIES = ("circulation", "angle_of_attack")  # of a surface
 QUERY_CLAUSES = ("of", "at", "relative_to", "moved_to", "in", "as", "from")
 REPRESENTATIONS = {
     "pose": ("quaternion_wxyz", "euler321", "matrix"),
@@ -36,6 +39,11 @@ ALLOWED_CLAUSES = {
     "wrench": ("of", "at", "moved_to", "in"),
     "wind": ("of", "at", "in", "from"),
     "relative_wind": ("of", "at", "in", "from"),
+    "aero_wrench": ("of", "in"),
+    "delta_wrench": ("of", "in"),
+    "mean_wind": ("of", "in"),
+    "circulation": ("of",),
+    "angle_of_attack": ("of",),
 }
 REQUIRED_CLAUSES = {
     "pose": ("of", "relative_to", "in"),
@@ -47,6 +55,11 @@ REQUIRED_CLAUSES = {
     "wrench": ("of", "moved_to", "in"),
     "wind": ("of", "in"),
     "relative_wind": ("of", "in"),
+    "aero_wrench": ("of", "in"),
+    "delta_wrench": ("of", "in"),
+    "mean_wind": ("of", "in"),
+    "circulation": ("of",),
+    "angle_of_attack": ("of",),
 }
 MOTION_COMPONENTS = {
     "velocity": (("x", "velocity"), ("y", "velocity"), ("z", "velocity")),
@@ -75,12 +88,14 @@ class _Resolver:
         world: syntax.Declaration | None = None
         frames: list[syntax.Declaration] = []
         winds: list[syntax.Declaration] = []
+        aeros: dict[str, syntax.Declaration] = {}
+        surfaces: list[syntax.Declaration] = []
         queries: list[syntax.Declaration] = []
         for index, decl in enumerate(file.declarations):
             kind = decl.kind.text
             if kind not in DECLARATION_KINDS:
                 hint = suggest(kind, list(DECLARATION_KINDS))
-                notes = [Note(f"did you mean '{hint}'?")] if hint else [Note("a declaration is 'world NAME', 'frame NAME : PARENT' or 'query NAME = ...'")]
+                notes = [Note(f"did you mean '{hint}'?")] if hint else [Note("a declaration is 'world NAME', 'frame NAME : PARENT', 'wind NAME : FRAME', 'aero NAME : FRAME', 'surface NAME : AERO' or 'query NAME = ...'")]
                 self.sink.error("E201", f"unknown declaration '{kind}'", decl.kind.span, *notes)
                 continue
             if kind == "world":
@@ -101,6 +116,15 @@ class _Resolver:
                 winds.append(decl)
                 self._shape(decl, parent=True, definition=False, body=True)
                 self._declare(decl.name, "wind field")
+            elif kind == "aero":
+                frames.append(decl)  # an aero element is also a frame
+                aeros.setdefault(decl.name.text, decl)
+                self._shape(decl, parent=True, definition=False, body=True)
+                self._declare(decl.name, "aero element")
+            elif kind == "surface":
+                surfaces.append(decl)
+                self._shape(decl, parent=True, definition=False, body=True)
+                self._declare(decl.name, "surface")
             else:
                 queries.append(decl)
                 self._shape(decl, parent=False, definition=True, body=False)
@@ -110,7 +134,18 @@ class _Resolver:
             self.sink.error("E205", "the file has no 'world NAME' declaration; it must come first", first)
         frame_names = {d.name.text: d for d in frames}
         self.wind_names = {d.name.text: d for d in winds}
-        resolved_frames = [self._frame(d, i, frame_names) for i, d in enumerate(frames)]
+        self.aero_names = aeros
+        self.surface_names = {d.name.text: d for d in surfaces}
+        resolved_frames, resolved_aeros = [], []
+        for i, d in enumerate(frames):
+            if d.kind.text == "aero":
+                found = resolve_aero.aero(self, d, i, frame_names)
+                resolved_frames.append(found[0] if found else None)
+                if found:
+                    resolved_aeros.append(found[1])
+            else:
+                resolved_frames.append(self._frame(d, i, frame_names))
+        resolved_surfaces = [resolve_aero.surface(self, d, i, aeros, file.attachments) for i, d in enumerate(surfaces)]
         resolved_winds = [self._wind(d, i, frame_names, file.attachments) for i, d in enumerate(winds)]
         resolved_queries = [self._query(d, frame_names) for d in queries if d.definition]
         if world is None:
@@ -124,6 +159,8 @@ class _Resolver:
             queries=tuple(q for q in resolved_queries if q is not None),
             by_name={f.name: f for f in resolved_frames if f is not None},
             winds=tuple(w for w in resolved_winds if w is not None),
+            aeros=tuple(resolved_aeros),
+            surfaces=tuple(s for s in resolved_surfaces if s is not None),
             earth=earth.text if earth else None,
             earth_span=earth.span if earth else None,
         )
@@ -586,7 +623,8 @@ class _Resolver:
         required = REQUIRED_CLAUSES[kind]
         for clause, (word, _) in clauses.items():
             if clause not in allowed:
-                why = {"in": "an orientation relates two frames' axes and is expressed in none",
+                why = {"in": ("a spanwise distribution has one value per strip, in no axes" if kind in SURFACE_QUERIES
+                               else "an orientation relates two frames' axes and is expressed in none"),
                        "at": "only position, velocity, twist and wrench queries take a point ('at')",
                        "relative_to": "a wrench is not relative to a frame: 'moved_to FRAME' names the point it is reduced at",
                        "moved_to": "only a wrench is moved to a frame's origin",
@@ -607,6 +645,15 @@ class _Resolver:
             if len(values) != 1 or not isinstance(values[0], syntax.Word):
                 self.sink.error("E402", f"'{clause}' is followed by one frame name", values[1].span if len(values) > 1 else word.span)
                 ok = False
+                continue
+            if clause == "of" and kind in AERO_QUERIES + SURFACE_QUERIES:
+                table, what = (self.aero_names, "aero element") if kind in AERO_QUERIES else (self.surface_names, "surface")
+                if values[0].text not in table:
+                    hint = suggest(values[0].text, sorted(table))
+                    notes = [Note(f"did you mean '{hint}'?", table[hint].name.span)] if hint else [Note(f"{_article(kind)} {kind} query is of {_article(what)} {what}")]
+                    self.sink.error("E407", f"'{values[0].text}' is not {_article(what)} {what} (subject of query '{name}')", values[0].span, *notes)
+                    ok = False
+                refs[clause] = values[0]
                 continue
             role = {"of": "subject", "relative_to": "reference", "moved_to": "target", "in": "expression frame"}[clause]
             if not self._frame_ref(values[0], f"{role} of query '{name}'", frames):
@@ -686,6 +733,11 @@ def _usage(kind: str) -> str:
         "wind": "'wind of A [at COORDINATES | at points] in C [from FIELD ...]'",
         "relative_wind": "'relative_wind of A [at COORDINATES | at points] in C [from FIELD ...]'",
         "pose": "'pose of A relative_to B in C [as quaternion_wxyz|euler321|matrix]'",
+        "aero_wrench": "'aero_wrench of AERO in C'",
+        "delta_wrench": "'delta_wrench of AERO in C'",
+        "mean_wind": "'mean_wind of AERO in C'",
+        "circulation": "'circulation of SURFACE'",
+        "angle_of_attack": "'angle_of_attack of SURFACE'",
         "orientation": "'orientation of A relative_to B [as quaternion_wxyz|euler321|matrix]'",
         "position": "'position of A [at COORDINATES] relative_to B in C [as cartesian|spherical|cylindrical|wgs84]'",
     }[kind]

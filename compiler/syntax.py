@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from .diagnostics import Span
 
 # The words that start a declaration (checked by `resolve`; `parse` uses them to spot an indented one).
-DECLARATION_KEYWORDS = ("world", "frame", "wind", "query")
+DECLARATION_KEYWORDS = ("world", "frame", "wind", "aero", "surface", "query")
 
 
 @dataclass(frozen=True)

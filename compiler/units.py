@@ -19,10 +19,12 @@ UNITS: dict[str, dict[str, float]] = {
     "force": {"N": 1.0, "kN": 1000.0, "lbf": 4.4482216152605},
     "moment": {"N.m": 1.0, "kN.m": 1000.0, "lbf.ft": 4.4482216152605 * 0.3048},
     "circulation": {"m^2/s": 1.0, "ft^2/s": 0.3048**2},
+    "lift_slope": {"per_rad": 1.0, "per_deg": 180.0 / math.pi},
 }
 
 SI_UNIT = {"length": "m", "angle": "rad", "velocity": "m/s", "angular_velocity": "rad/s", "time": "s",
-           "mass": "kg", "density": "kg/m^3", "force": "N", "moment": "N.m", "circulation": "m^2/s", "dimensionless": "1"}
+           "mass": "kg", "density": "kg/m^3", "force": "N", "moment": "N.m", "circulation": "m^2/s", "lift_slope": "1/rad",
+           "dimensionless": "1"}
 
 KIND_OF_UNIT: dict[str, str] = {unit: kind for kind, table in UNITS.items() for unit in table}
 

@@ -12,36 +12,18 @@ Blank lines and text after '#' are ignored. Errors name the line and column of t
 
 from __future__ import annotations
 
-import math
-
+from . import textfile
 from .model import WindGrid
 
 MAX_NODES = 4_000_000
 
 
-class GridError(Exception):
-    def __init__(self, line: int, column: int, message: str) -> None:
-        super().__init__(f"{line}:{column}: {message}")
-        self.line, self.column, self.message = line, column, message
+GridError = textfile.FileError
 
 
 def parse_grid(data: bytes) -> WindGrid:
     """The grid of a file's bytes; raises GridError with the line and column of the first problem."""
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        line = data[: error.start].count(b"\n") + 1
-        raise GridError(line, 1, "not UTF-8 text") from None
-    rows: list[tuple[int, list[tuple[int, str]]]] = []
-    for number, line in enumerate(text.split("\n"), start=1):
-        body = line.split("#", 1)[0]
-        words, column = [], 0
-        for word in body.split():
-            column = body.index(word, column)
-            words.append((column + 1, word))
-            column += len(word)
-        if words:
-            rows.append((number, words))
+    rows = textfile.rows(data)
     if not rows or [w for _, w in rows[0][1]] != ["worldc-wind-grid", "1"]:
         where = rows[0][0] if rows else 1
         raise GridError(where, 1, "the first line must be 'worldc-wind-grid 1'")
@@ -54,7 +36,7 @@ def parse_grid(data: bytes) -> WindGrid:
         number, words = rows[index]
         if len(words) != count + 1:
             raise GridError(number, words[0][0], f"'{keyword}' takes {count} numbers, found {len(words) - 1}")
-        header[keyword] = tuple(_number(number, column, word, convert) for column, word in words[1:])
+        header[keyword] = tuple(textfile.number(number, column, word, convert) for column, word in words[1:])
     if any(d <= 0 for d in header["spacing"]):
         raise GridError(rows[2][0], 1, "the spacing must be positive along x, y and z")
     if any(n < 2 for n in header["size"]):
@@ -70,16 +52,5 @@ def parse_grid(data: bytes) -> WindGrid:
     for number, words in body:
         if len(words) != 3:
             raise GridError(number, words[0][0], f"a node line holds 3 numbers (u v w), found {len(words)}")
-        values.extend(_number(number, column, word, float) for column, word in words)
+        values.extend(textfile.number(number, column, word, float) for column, word in words)
     return WindGrid(header["origin"], header["spacing"], header["size"], tuple(values))
-
-
-def _number(line: int, column: int, word: str, convert):
-    try:
-        value = convert(word)
-    except ValueError:
-        kind = "a whole number" if convert is int else "a number"
-        raise GridError(line, column, f"'{word}' is not {kind}") from None
-    if convert is float and not math.isfinite(value):
-        raise GridError(line, column, f"'{word}' is not a finite number")
-    return value

@@ -4,6 +4,32 @@
 
 namespace refueling {
 
+namespace {
+
+// surface 'ReceiverWing': quarter-chord point [m], chord [m], twist [rad], from tip to tip
+const worldc::aero::Section sections_ReceiverWing[] = {
+    {{-1.0, -5.0, -0.2}, 1.2, -0.03490658503988659},
+    {{-0.3, 0.0, 0.0}, 3.0, 0.0},
+    {{-1.0, 5.0, -0.2}, 1.2, -0.03490658503988659},
+};
+// surface 'ReceiverTail': quarter-chord point [m], chord [m], twist [rad], from tip to tip
+const worldc::aero::Section sections_ReceiverTail[] = {
+    {{-7.0, -2.4, -0.6}, 1.0, 0.0},
+    {{-6.5, 0.0, -0.6}, 1.6, 0.0},
+    {{-7.0, 2.4, -0.6}, 1.0, 0.0},
+};
+// aero 'ReceiverAero': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift angle [rad]
+worldc::aero::LiftingLine make_aero_ReceiverAero()
+{
+    const worldc::aero::SurfaceSpec surfaces[] = {
+        {sections_ReceiverWing, 3, 40, worldc::aero::cosine, 5.7, -0.03490658503988659},  // surface 'ReceiverWing'
+        {sections_ReceiverTail, 3, 20, worldc::aero::cosine, 5.0, 0.0},  // surface 'ReceiverTail'
+    };
+    return worldc::aero::LiftingLine(surfaces, 2, worldc::aero::fixed_wake);
+}
+
+}  // namespace
+
 Inputs::Inputs()
 {
     TankerCarriedNED.position = worldc::Geodetic();
@@ -25,7 +51,7 @@ Inputs::Inputs()
 }
 
 View::View()
-    : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul)
+    : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul), aero_ReceiverAero_(make_aero_ReceiverAero())
 {
     fixed_ReceiverBody_ProbeTip_ = worldc::Transform(worldc::Mat3::Identity(), worldc::Vec3(8.2, 0.6, -1.1));
     fixed_TankerBody_HoseExit_ = worldc::Transform(worldc::Mat3::Identity(), worldc::Vec3(-20.1, 8.5, 1.2));
@@ -36,6 +62,7 @@ View::View()
     fixed_ECEF_GustOrigin_ = worldc::Transform(worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182), worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0)));
     fixed_ECEF_GustAxes_ = fixed_ECEF_GustOrigin_ * worldc::Transform(worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0)), worldc::Vec3::Zero());
     pose_TankerWake_HoseExit_ = worldc::relative(fixed_TankerBody_TankerWake_, fixed_TankerBody_HoseExit_);
+    pose_BowWave_ReceiverAero_ = fixed_ReceiverBody_BowWave_.inverse();
     wind_VerticalGust_.set(8.0, 106.68, 0.0, worldc::Vec3(0.0, 0.0, -1.0));
 }
 
@@ -154,6 +181,34 @@ void View::hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t c
     }
 }
 
+receiver_delta_type View::receiver_delta() const
+{
+    return worldc::WrenchAt<frame::ReceiverAero, frame::ReceiverBody>(aero_ReceiverAero_.delta());
+}
+
+receiver_mean_wind_type View::receiver_mean_wind() const
+{
+    return worldc::WindAt<frame::ReceiverAero, frame::ReceiverBody>(aero_ReceiverAero_.mean_wind());
+}
+
+wing_circulation_type View::wing_circulation() const
+{
+    worldc::aero::Spanwise<surface::ReceiverWing, 40> r;
+    for (std::size_t i = 0; i < 40; ++i) {
+        r.set(i, aero_ReceiverAero_.strip(i).control_point, aero_ReceiverAero_.full().circulation[i]);
+    }
+    return r;
+}
+
+wing_alpha_type View::wing_alpha() const
+{
+    worldc::aero::Spanwise<surface::ReceiverWing, 40> r;
+    for (std::size_t i = 0; i < 40; ++i) {
+        r.set(i, aero_ReceiverAero_.strip(i).control_point, aero_ReceiverAero_.full().alpha_effective[i]);
+    }
+    return r;
+}
+
 void View::step(const Inputs& inputs)
 {
     // frame 'TankerCarriedNED'
@@ -193,6 +248,9 @@ void View::step(const Inputs& inputs)
     pose_ReceiverBody_GustAxes_ = worldc::relative(pose_ECEF_ReceiverBody_, fixed_ECEF_GustAxes_);
     pose_BowWave_HoseExit_ = worldc::relative(pose_ECEF_BowWave_, pose_ECEF_HoseExit_);
     pose_GustAxes_HoseExit_ = worldc::relative(fixed_ECEF_GustAxes_, pose_ECEF_HoseExit_);
+    pose_TankerWake_ReceiverAero_ = worldc::relative(pose_ECEF_TankerWake_, pose_ECEF_ReceiverBody_);
+    pose_TankerBody_ReceiverAero_ = worldc::relative(pose_ECEF_TankerBody_, pose_ECEF_ReceiverBody_);
+    pose_GustAxes_ReceiverAero_ = worldc::relative(fixed_ECEF_GustAxes_, pose_ECEF_ReceiverBody_);
     // twists along the twist tree
     twist_ECEF_ReceiverBody_ = worldc::Twist(pose_ECEF_ReceiverBody_.R * worldc::to_vec3(inputs.ReceiverBody.angular_velocity), pose_ECEF_ReceiverBody_.R * worldc::to_vec3(inputs.ReceiverBody.velocity));
     twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, pose_ECEF_ProbeTip_.p, worldc::Twist());
@@ -201,6 +259,7 @@ void View::step(const Inputs& inputs)
     twist_ECEF_Drogue_ = worldc::chain_twist(twist_ECEF_HoseExit_, pose_ECEF_HoseExit_.p, pose_ECEF_Drogue_.p, worldc::Twist(worldc::Vec3::Zero(), pose_ECEF_HoseExit_.R * worldc::to_vec3(inputs.Drogue.velocity)));
     twist_ECEF_TankerCarriedNED_ = worldc::Twist(edge_TankerCarriedNED_.R * worldc::transport_rate_ned(inputs.TankerCarriedNED.position.latitude, inputs.TankerCarriedNED.position.height, worldc::to_vec3(inputs.TankerCarriedNED.velocity)), edge_TankerCarriedNED_.R * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
     twist_ECEF_ReceiverHDU_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, pose_ECEF_ReceiverHDU_.p, worldc::Twist());
+    twist_ECEF_ReceiverAero_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, pose_ECEF_ReceiverBody_.p, worldc::Twist());
     // wind 'TankerVortices'
     wind_TankerVortices_.set(worldc::wind::initial_circulation(120000.0, worldc::wind::standard_gravity, 0.55, inputs.TankerVortices.airspeed, 39.9), worldc::wind::vortex_spacing(39.9), 1.5);
     // wind 'ReceiverBowWave'
@@ -210,6 +269,17 @@ void View::step(const Inputs& inputs)
     const worldc::Vec3 scale_Turbulence = worldc::Vec3(533.4, 533.4, 533.4);
     const worldc::wind::DrydenIntensity intensity_Turbulence = {sigma_Turbulence.x(), sigma_Turbulence.y(), sigma_Turbulence.z(), scale_Turbulence.x(), scale_Turbulence.y(), scale_Turbulence.z()};
     wind_Turbulence_.step(inputs.Turbulence.time_step, inputs.Turbulence.airspeed, intensity_Turbulence);
+    // aero 'ReceiverAero': the wind at each control point, then the lifting line in the full and the mean flow
+    for (std::size_t i = 0; i < 60; ++i) {
+        const worldc::Vec3& p = aero_ReceiverAero_.strip(i).control_point;
+        worldc::Vec3 w = worldc::Vec3::Zero();
+        w += pose_TankerWake_ReceiverAero_.R.transpose() * wind_TankerVortices_.at(pose_TankerWake_ReceiverAero_.apply(p));  // wind 'TankerVortices'
+        w += pose_BowWave_ReceiverAero_.R.transpose() * wind_ReceiverBowWave_.at(pose_BowWave_ReceiverAero_.apply(p));  // wind 'ReceiverBowWave'
+        w += pose_TankerBody_ReceiverAero_.R.transpose() * wind_Turbulence_.at(pose_TankerBody_ReceiverAero_.apply(p));  // wind 'Turbulence'
+        w += pose_GustAxes_ReceiverAero_.R.transpose() * wind_VerticalGust_.at(pose_GustAxes_ReceiverAero_.apply(p));  // wind 'VerticalGust'
+        aero_wind_ReceiverAero_[i] = w;
+    }
+    aero_ReceiverAero_.step(aero_wind_ReceiverAero_, twist_ECEF_ReceiverAero_.rotated(pose_ECEF_ReceiverBody_.R.transpose()), 0.55);
 }
 
 World::World()

@@ -17,6 +17,8 @@
 #include "worldc/wind/gust.hpp"
 #include "worldc/wind/source.hpp"
 #include "worldc/wind/vortex_pair.hpp"
+#include "worldc/aero/lifting_line.hpp"
+#include "worldc/aero/spanwise.hpp"
 
 #if WORLDC_RUNTIME_VERSION != 1
 #error "refueling.hpp was generated for worldc runtime version 1: regenerate it with worldc build"
@@ -38,9 +40,16 @@ struct ReceiverBody {};  // moving relative to 'ReceiverCarriedNED': orientation
 struct ProbeTip {};  // fixed relative to 'ReceiverBody': position cartesian
 struct ReceiverHDU {};  // fixed relative to 'ReceiverBody': position cartesian, orientation euler321
 struct BowWave {};  // fixed relative to 'ReceiverBody': position cartesian
+struct ReceiverAero {};  // aero element, fixed relative to 'ReceiverBody'
 struct GustOrigin {};  // fixed relative to 'ECEF': position wgs84, orientation ned
 struct GustAxes {};  // fixed relative to 'GustOrigin': orientation euler321
 }  // namespace frame
+
+// ---- Lifting surfaces: one type per surface, for its spanwise distributions.
+namespace surface {
+struct ReceiverWing {};  // 40 strips, cosine spacing, 3 sections
+struct ReceiverTail {};  // 20 strips, cosine spacing, 3 sections
+}  // namespace surface
 }  // namespace refueling
 
 // ---- Earth-centred, Earth-fixed WGS-84 frames: geodetic coordinates exist relative to these only.
@@ -117,6 +126,10 @@ typedef worldc::WindAt<frame::ProbeTip, frame::ProbeTip> wind_at_probe_type;
 typedef worldc::WindAt<frame::Drogue, frame::TankerBody> wind_at_drogue_type;
 typedef worldc::WindAt<frame::Drogue, frame::Drogue> wake_at_drogue_type;
 typedef worldc::RelativeWindAt<frame::ProbeTip, frame::ReceiverBody> probe_airflow_type;
+typedef worldc::WrenchAt<frame::ReceiverAero, frame::ReceiverBody> receiver_delta_type;
+typedef worldc::WindAt<frame::ReceiverAero, frame::ReceiverBody> receiver_mean_wind_type;
+typedef worldc::aero::Spanwise<surface::ReceiverWing, 40> wing_circulation_type;
+typedef worldc::aero::Spanwise<surface::ReceiverWing, 40> wing_alpha_type;
 
 class World;
 
@@ -158,6 +171,14 @@ public:
     probe_airflow_type probe_airflow() const;
     // query 'hose_wind': wind at points given in HoseExit coordinates, in HoseExit axes
     void hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t count, worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>* winds) const;
+    // query 'receiver_delta': wrench of the full flow minus that of the mean flow on aero element 'ReceiverAero', at O_ReceiverAero, in ReceiverBody axes
+    receiver_delta_type receiver_delta() const;
+    // query 'receiver_mean_wind': mean wind over the strips of aero element 'ReceiverAero' (strip-area weighted), in ReceiverBody axes
+    receiver_mean_wind_type receiver_mean_wind() const;
+    // query 'wing_circulation': circulation of each strip of surface 'ReceiverWing' in the full flow, from its first section to its last
+    wing_circulation_type wing_circulation() const;
+    // query 'wing_alpha': effective angle of attack of each strip of surface 'ReceiverWing' in the full flow, from its first section to its last
+    wing_alpha_type wing_alpha() const;
 
 private:
     friend class World;
@@ -174,6 +195,7 @@ private:
     worldc::Transform fixed_ECEF_GustOrigin_;  // pose of 'GustOrigin' relative to 'ECEF' (constant)
     worldc::Transform fixed_ECEF_GustAxes_;  // pose of 'GustAxes' relative to 'ECEF' (constant)
     worldc::Transform pose_TankerWake_HoseExit_;  // pose of 'HoseExit' relative to 'TankerWake', through 'TankerBody' (constant)
+    worldc::Transform pose_BowWave_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'BowWave', through 'ReceiverBody' (constant)
 
     // Moving edges, one per moving frame.
     worldc::Transform edge_TankerCarriedNED_;  // pose of 'TankerCarriedNED' relative to 'ECEF', updated each step
@@ -210,12 +232,19 @@ private:
     worldc::Transform pose_ReceiverBody_GustAxes_;  // pose of 'GustAxes' relative to 'ReceiverBody', through 'ECEF'
     worldc::Transform pose_BowWave_HoseExit_;  // pose of 'HoseExit' relative to 'BowWave', through 'ECEF'
     worldc::Transform pose_GustAxes_HoseExit_;  // pose of 'HoseExit' relative to 'GustAxes', through 'ECEF'
+    worldc::Transform pose_TankerWake_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'TankerWake', through 'ECEF'
+    worldc::Transform pose_TankerBody_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'TankerBody', through 'ECEF'
+    worldc::Transform pose_GustAxes_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'GustAxes', through 'ECEF'
 
     // Wind fields, each written in its frame's local coordinates.
     worldc::wind::VortexPair wind_TankerVortices_;  // wind 'TankerVortices' (vortex_pair), in 'TankerWake'
     worldc::wind::PointSource wind_ReceiverBowWave_;  // wind 'ReceiverBowWave' (bow_wave), in 'BowWave'
     worldc::wind::Dryden wind_Turbulence_;  // wind 'Turbulence' (dryden), in 'TankerBody'
     worldc::wind::OneMinusCosineGust wind_VerticalGust_;  // wind 'VerticalGust' (gust), in 'GustAxes'
+
+    // Lifting lines, built and factorized at construction, and the wind at their control points.
+    worldc::aero::LiftingLine aero_ReceiverAero_;  // aero 'ReceiverAero'
+    worldc::Vec3 aero_wind_ReceiverAero_[60];  // aero 'ReceiverAero': wind at each control point, in its axes
 
     // Twists along the twist tree, each computed once per step.
     worldc::Twist twist_ECEF_ReceiverBody_;  // twist of 'ReceiverBody' relative to 'ECEF', at O_ReceiverBody, in ECEF axes
@@ -225,6 +254,7 @@ private:
     worldc::Twist twist_ECEF_Drogue_;  // twist of 'Drogue' relative to 'ECEF', at O_Drogue, in ECEF axes
     worldc::Twist twist_ECEF_TankerCarriedNED_;  // twist of 'TankerCarriedNED' relative to 'ECEF', at O_TankerCarriedNED, in ECEF axes
     worldc::Twist twist_ECEF_ReceiverHDU_;  // twist of 'ReceiverHDU' relative to 'ECEF', at O_ReceiverHDU, in ECEF axes
+    worldc::Twist twist_ECEF_ReceiverAero_;  // twist of 'ReceiverAero' relative to 'ECEF', at O_ReceiverAero, in ECEF axes
 };
 
 // The world 'refueling': set the inputs, synchronize, query the returned View.

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 
 import pytest
 
@@ -67,16 +66,21 @@ def test_graph_dot_shows_both_trees(tmp_path):
     assert '"pose.TankerCarriedNED" -> "pose.TankerBody"' in text
 
 
-@pytest.mark.skipif(shutil.which("dot") is None, reason="graphviz is installed by the README's set-up")
 def test_graph_svg(tmp_path):
     out = tmp_path / "g.svg"
     assert run_cli("graph", str(ROOT / "examples" / "uav_camera.world"), "-o", str(out))[0] == 0
     assert out.read_text().lstrip().startswith("<?xml") and "GimbalYaw" in out.read_text()
 
 
+def test_graph_png(tmp_path):
+    out = tmp_path / "g.png"
+    assert run_cli("graph", str(ROOT / "examples" / "refueling.world"), "-o", str(out))[0] == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
+
+
 def test_graph_rejects_other_formats(tmp_path):
-    code, _, err = run_cli("graph", str(ROOT / "examples" / "uav_camera.world"), "-o", str(tmp_path / "g.png"))
-    assert code == 1 and ".dot or .svg" in err
+    code, _, err = run_cli("graph", str(ROOT / "examples" / "uav_camera.world"), "-o", str(tmp_path / "g.pdf"))
+    assert code == 1 and ".dot, .svg or .png" in err
 
 
 def test_build_expect_name_guards_the_cmake_file_names(tmp_path):
@@ -92,3 +96,12 @@ def test_depfile_lists_the_world_and_its_grid(tmp_path):
     text = (tmp_path / "d").read_text()
     assert text.split(":")[0].split() == [str(tmp_path / "uav_camera.cpp"), str(tmp_path / "uav_camera.hpp")]
     assert str(world) in text and str(ROOT / "examples" / "airfield_wind.grid") in text
+
+
+def test_describe_into_a_closed_pipe_is_not_an_error():
+    """`worldc describe X | head -1`: the reader leaves early; worldc stops quietly with exit code 0.
+    (`true` reads nothing and exits at once, so every write of worldc meets a closed pipe.)"""
+    import subprocess
+    done = subprocess.run(f"'{ROOT / 'worldc'}' describe '{ROOT / 'examples' / 'refueling.world'}' | true; exit ${{PIPESTATUS[0]}}",
+                          shell=True, executable="/bin/bash", capture_output=True, text=True)
+    assert done.returncode == 0 and done.stderr == "", done.stderr

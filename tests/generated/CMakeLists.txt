@@ -36,16 +36,23 @@ target_link_libraries(worldc_generated_alloc_tests PRIVATE
 target_compile_options(worldc_generated_alloc_tests PRIVATE -Wall -Wextra -Werror)
 gtest_discover_tests(worldc_generated_alloc_tests TEST_PREFIX "generated." DISCOVERY_TIMEOUT 30)
 
-# The generated libraries reference no heap function (not even malloc, which the operator new
-# counter cannot see) and define no writable data in their namespaces (instances share no state).
+# The generated libraries reference no heap function (not even malloc, which Eigen uses) and define
+# no writable data in their namespaces (instances share no state). A world with an aero element owns
+# a worldc::aero::LiftingLine, which allocates once when the World is built and frees it when the
+# World goes: for such a world ("aero") the heap symbols are allowed, and test_no_allocation.cpp
+# shows, counting operator new and malloc, that its steps and queries allocate nothing.
 find_program(WORLDC_NM NAMES ${CMAKE_NM} nm)
 if(WORLDC_NM)
-  foreach(world refueling uav_camera)
+  foreach(case refueling:aero uav_camera:none)
+    string(REPLACE ":" ";" case ${case})
+    list(GET case 0 world)
+    list(GET case 1 heap_allowed)
     add_test(NAME generated.${world}_no_heap_no_mutable_state
       COMMAND sh -c "syms=$(\"$0\" -C \"$1\") || exit 2; \
 heap=$(printf '%s\\n' \"$syms\" | grep -E ' U (malloc|calloc|realloc|free|posix_memalign|aligned_alloc|operator new|operator delete)'); \
+[ \"$3\" = aero ] && heap=''; \
 data=$(printf '%s\\n' \"$syms\" | grep -E \" [bBdD] $2::\"); \
 if [ -n \"$heap$data\" ]; then printf 'heap or mutable state in %s:\\n%s\\n%s\\n' \"$2\" \"$heap\" \"$data\"; exit 1; fi"
-        ${WORLDC_NM} $<TARGET_FILE:generated_${world}> ${world})
+        ${WORLDC_NM} $<TARGET_FILE:generated_${world}> ${world} ${heap_allowed})
   endforeach()
 endif()

@@ -68,6 +68,14 @@ TEST(AllocationCounter, CountsEveryReplacedVariant) {
     delete p;
   });
   EXPECT_EQ(aligned.allocations, 1u);
+  if (counting_new::counts_malloc()) {
+    EXPECT_GE(count_heap_calls([] {
+                void* p = std::malloc(24);
+                escape(p);
+                std::free(p);
+              }).mallocs,
+              1u);
+  }
   EXPECT_EQ(aligned.deallocations, 1u);
   EXPECT_EQ(count_heap_calls([] {
               Wide* p = new Wide[3];
@@ -133,6 +141,11 @@ double query_everything(const refueling::View& r, const uav_camera::View& u, dou
   r.hose_wind(points, 3, winds);
   s += winds[0].x() + winds[1].y() + winds[2].z();
   s += u.wind_at_camera().x() + u.camera_airflow().y() + u.terrain_at_body().z();
+  // The lifting line solves in each step; its queries copy the results.
+  s += r.receiver_delta().force().z() + r.receiver_delta().moment().x() + r.receiver_mean_wind().y();
+  const refueling::wing_circulation_type gamma = r.wing_circulation();
+  const refueling::wing_alpha_type alpha = r.wing_alpha();
+  s += gamma.value(gamma.size() / 2) + gamma.station(0).y() + alpha.value(0);
   return s;
 }
 
@@ -209,11 +222,13 @@ TEST(NoAllocation, StepsAndQueriesOfBothWorlds) {
   });
   EXPECT_EQ(counts.allocations, 0u) << "operator new called during " << steps << " steps";
   EXPECT_EQ(counts.deallocations, 0u) << "operator delete called during " << steps << " steps";
+  EXPECT_EQ(counts.mallocs, 0u) << "malloc called during " << steps << " steps (Eigen's dynamic matrices use it)";
   EXPECT_GT(rejected, 0);  // the rejection path was exercised too
   EXPECT_TRUE(std::isfinite(sink));
   std::printf(
-      "[ heap     ] %d steps of both worlds (%d rejected): %lu allocations, %lu deallocations\n",
-      steps, rejected, counts.allocations, counts.deallocations);
+      "[ heap     ] %d steps of both worlds (%d rejected): %lu allocations, %lu deallocations, %lu mallocs%s\n",
+      steps, rejected, counts.allocations, counts.deallocations, counts.mallocs,
+      counting_new::counts_malloc() ? "" : " (not counted under a sanitizer)");
 }
 
 }  // namespace

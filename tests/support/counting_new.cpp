@@ -2,13 +2,21 @@
 #include "counting_new.hpp"
 
 #include <atomic>
+#include <cstddef>
 #include <cstdlib>
 #include <new>
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || !defined(__GLIBC__)
+#define COUNTING_NEW_MALLOC 0
+#else
+#define COUNTING_NEW_MALLOC 1
+#endif
 
 namespace {
 
 std::atomic<unsigned long> g_allocations(0);
 std::atomic<unsigned long> g_deallocations(0);
+std::atomic<unsigned long> g_mallocs(0);
 
 void* allocate(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -39,7 +47,49 @@ void* or_throw(void* p) {
 namespace counting_new {
 unsigned long allocations() { return g_allocations.load(); }
 unsigned long deallocations() { return g_deallocations.load(); }
+unsigned long mallocs() { return g_mallocs.load(); }
+bool counts_malloc() { return COUNTING_NEW_MALLOC != 0; }
 }  // namespace counting_new
+
+#if COUNTING_NEW_MALLOC
+// glibc's allocator under its internal names: the replacements count, then forward.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+void* malloc(std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t count, std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, n);
+}
+void* realloc(void* p, std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void free(void* p) noexcept { __libc_free(p); }
+void* memalign(std::size_t alignment, std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  void* p = __libc_memalign(alignment, n);
+  if (p == nullptr) return 12;  // ENOMEM
+  *out = p;
+  return 0;
+}
+}  // extern "C"
+#endif
 
 void* operator new(std::size_t n) { return or_throw(allocate(n)); }
 void* operator new[](std::size_t n) { return or_throw(allocate(n)); }

@@ -1,0 +1,180 @@
+// The numerical lifting line on elliptic wings against Prandtl's closed forms (PHYSICS.md, "Lifting
+// line"): lift slope a0 / (1 + a0 / (pi AR)), uniform downwash alpha_i = CL / (pi AR), span
+// efficiency e = CL^2 / (pi AR CDi) = 1, and the roll damping of the antisymmetric (A2) loading.
+//
+// The flow: alpha = 5 deg, V = 50 m/s, rho = 1.225 kg/m^3, fixed wake (legs along -x).  With the
+// legs along -x rather than along the freestream the induced velocity is along z, not normal to v,
+// which shifts the lift by about -alpha_i sin(alpha) (-0.19 % at AR 6) and e by about
+// alpha^2 / 2 - 2 alpha_i sin(alpha); the aligned-wake test shows e = 1 when the legs follow v.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <worldc/aero/lifting_line.hpp>
+
+#include "wings.hpp"
+
+namespace {
+
+using aero_test::coefficients;
+using aero_test::Coefficients;
+using aero_test::elliptic_wing;
+using aero_test::freestream;
+using aero_test::kDeg;
+using aero_test::kPi;
+using aero_test::Wing;
+using worldc::Vec3;
+using worldc::aero::aligned_wake;
+using worldc::aero::default_stations;
+using worldc::aero::fixed_wake;
+using worldc::aero::LiftingLine;
+using worldc::aero::Loads;
+using worldc::aero::SurfaceSpec;
+
+const double kSpan = 10.0;      // [m]
+const double kSpeed = 50.0;     // [m/s]
+const double kDensity = 1.225;  // [kg/m^3]
+const double kAlpha = 5.0 * kDeg;
+
+struct Case {
+  double aspect, lift_slope;
+};
+
+double prandtl_lift_slope(const Case& c) {
+  return c.lift_slope / (1.0 + c.lift_slope / (kPi * c.aspect));
+}
+
+struct Result {
+  Coefficients coefficients;
+  double downwash_mean;       // mean of n_i.w_i / V over the strips
+  double downwash_deviation;  // max |n_i.w_i / V - mean| / |mean|
+};
+
+Result solve(const Case& c, std::size_t stations, worldc::aero::Influence influence = fixed_wake) {
+  const Wing wing = elliptic_wing(kSpan, c.aspect);
+  const SurfaceSpec spec = wing.spec(stations, c.lift_slope);
+  LiftingLine line(&spec, 1, influence);
+  // step with no wind and the wing moving at V (cos a, 0, sin a): the air meets it at
+  // freestream(V, alpha); with aligned_wake the legs follow it.
+  const std::vector<Vec3> calm(line.size(), Vec3::Zero());
+  const worldc::Twist motion(Vec3::Zero(), -freestream(kSpeed, kAlpha));
+  line.step(calm.data(), motion, kDensity);
+  const Loads& loads = line.full();
+  Result r;
+  r.coefficients = coefficients(loads.wrench, kSpeed, kAlpha, kDensity, wing.area, wing.span);
+  std::vector<double> d(line.size());
+  double mean = 0.0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    d[i] = line.strip(i).normal.dot(loads.induced_velocity.col(i)) / kSpeed;
+    mean += d[i];
+  }
+  mean /= line.size();
+  double worst = 0.0;
+  for (double di : d) worst = std::max(worst, std::fabs(di - mean));
+  r.downwash_mean = mean;
+  r.downwash_deviation = worst / std::fabs(mean);
+  return r;
+}
+
+// "AR6_a0_2pi", "AR6_a0_5p7", ...
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  const Case& c = info.param;
+  const std::string slope = std::fabs(c.lift_slope - 2.0 * kPi) < 1e-12 ? "2pi" : "5p7";
+  return "AR" + std::to_string(static_cast<int>(c.aspect)) + "_a0_" + slope;
+}
+
+class Elliptic : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Elliptic, LiftSlopeWithinOnePercentOfPrandtl) {
+  const Case c = GetParam();
+  const Result r = solve(c, default_stations);
+  const double slope = r.coefficients.lift / kAlpha;
+  std::printf("elliptic AR %g a0 %.4f: CL/alpha %.6f, Prandtl %.6f, error %+.3e\n", c.aspect,
+              c.lift_slope, slope, prandtl_lift_slope(c), slope / prandtl_lift_slope(c) - 1.0);
+  EXPECT_NEAR(slope / prandtl_lift_slope(c), 1.0, 0.01);
+}
+
+TEST_P(Elliptic, DownwashUniformAndEqualToPrandtl) {
+  const Case c = GetParam();
+  const Result r = solve(c, default_stations);
+  std::printf("elliptic AR %g a0 %.4f: downwash n.w/V mean %.6e, max deviation %.3e\n", c.aspect,
+              c.lift_slope, r.downwash_mean, r.downwash_deviation);
+  EXPECT_LT(r.downwash_deviation, 0.02);
+  // Downwash (n.w < 0, away from the lift) of alpha_i = CL / (pi AR).
+  EXPECT_NEAR(-r.downwash_mean / (r.coefficients.lift / (kPi * c.aspect)), 1.0, 0.01);
+}
+
+TEST_P(Elliptic, SpanEfficiencyOne) {
+  const Case c = GetParam();
+  const Result r = solve(c, default_stations);
+  const double e = r.coefficients.lift * r.coefficients.lift / (kPi * c.aspect * r.coefficients.drag);
+  std::printf("elliptic AR %g a0 %.4f: e %.6f (CDi %.6e)\n", c.aspect, c.lift_slope, e,
+              r.coefficients.drag);
+  EXPECT_NEAR(e, 1.0, 0.01);
+}
+
+TEST_P(Elliptic, LiftSlopeErrorShrinksWithStations) {
+  const Case c = GetParam();
+  double previous = 1.0;
+  for (std::size_t n : {10, 20, 40, 80}) {
+    const double error =
+        std::fabs(solve(c, n).coefficients.lift / kAlpha / prandtl_lift_slope(c) - 1.0);
+    std::printf("elliptic AR %g a0 %.4f: N %3zu |error| %.3e\n", c.aspect, c.lift_slope, n, error);
+    EXPECT_LT(error, previous) << "N = " << n;
+    previous = error;
+  }
+}
+
+// With the legs along the freestream the induced velocity is normal to it: no induced lift change,
+// e = 1 to rounding.  The lift is then high by (1 - cos alpha) (a0/pi AR) / (1 + a0/pi AR), +0.1 %
+// at AR 6, because the lifting condition takes n.w along the untilted normal.
+TEST_P(Elliptic, AlignedWakeFollowsTheFreestream) {
+  const Case c = GetParam();
+  const Result r = solve(c, default_stations, aligned_wake);
+  const double e = r.coefficients.lift * r.coefficients.lift / (kPi * c.aspect * r.coefficients.drag);
+  EXPECT_NEAR(e, 1.0, 1e-4);
+  EXPECT_NEAR(r.coefficients.lift / kAlpha / prandtl_lift_slope(c), 1.0, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(AspectAndSlope, Elliptic,
+                         ::testing::Values(Case{6.0, 2.0 * kPi}, Case{6.0, 5.7},
+                                           Case{10.0, 2.0 * kPi}, Case{10.0, 5.7}),
+                         case_name);
+
+// Roll damping.  A roll rate p (about +x, right wing down) moves the point y at (0, 0, p y): the
+// air meets it with an extra upward (-z) p y, an angle of attack p y / V.  In Glauert's variables
+// (y = -(b/2) cos theta, Gamma = 2 b V sum A_n sin n theta) that is alpha(theta) = -k cos theta,
+// k = p b / (2 V).  For the elliptic chord c = c0 sin theta, mu = c a0 / (4 b) = mu0 sin theta and
+// the monoplane equation sum A_n sin n theta (mu n + sin theta) = mu alpha sin theta reduces to
+//     sum A_n (1 + n mu0) sin n theta = mu0 alpha sin theta = -(mu0 k / 2) sin 2 theta,
+// so A_2 = -mu0 k / (2 (1 + 2 mu0)) and all others vanish.  The rolling moment about +x of the lift
+// rho V Gamma per unit span (force along -z at y) is L = -rho V int Gamma y dy = (pi/8) rho V^2 b^3
+// A_2; with mu0 = a0 / (pi AR) and S = b^2 / AR:
+//     Cl_p = dCl / d(p b / 2 V) = -(a0 / 8) / (1 + 2 a0 / (pi AR)).
+TEST(EllipticRollDamping, MatchesTheA2Solution) {
+  for (double aspect : {6.0, 10.0}) {
+    const double a0 = 2.0 * kPi;
+    const Wing wing = elliptic_wing(kSpan, aspect);
+    const SurfaceSpec spec = wing.spec(default_stations, a0);
+    LiftingLine line(&spec, 1, fixed_wake);
+    const double rate = 0.02;  // p b / (2 V), small: the section angle is atan(p y / V)
+    const std::vector<Vec3> calm(line.size(), Vec3::Zero());
+    line.step(calm.data(),
+              worldc::Twist(Vec3(rate * 2.0 * kSpeed / kSpan, 0.0, 0.0), Vec3(kSpeed, 0.0, 0.0)),
+              kDensity);
+    const Coefficients k =
+        coefficients(line.full().wrench, kSpeed, 0.0, kDensity, wing.area, wing.span);
+    const double expected = -(a0 / 8.0) / (1.0 + 2.0 * a0 / (kPi * aspect));
+    std::printf("elliptic AR %g: Cl_p %.6f, A2 solution %.6f, error %+.3e\n", aspect,
+                k.roll / rate, expected, k.roll / rate / expected - 1.0);
+    EXPECT_NEAR(k.roll / rate / expected, 1.0, 0.005);
+    EXPECT_LT(k.roll, 0.0);  // damping: opposes p > 0
+    EXPECT_NEAR(k.lift, 0.0, 1e-12);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,296 @@
+"""Lifting lines through the whole chain: a .world file with aero elements, `worldc run`, and the numbers
+against lifting-line theory computed here independently (Prandtl's elliptic wing, Glauert's Fourier
+series for a rectangular wing), the flow symmetries, and the delta wrench of uniform and vortex flows.
+
+The world has several aero elements on one wing frame; elements do not interact, so each is its own
+lifting line: an elliptic wing read from a sections file at the default station count, the same at
+twice the stations and with its wake aligned to the flow, and a rectangular wing at the default and
+at twice.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from conftest import run_cli, run_worldc
+
+A0 = 5.7  # section lift slope [1/rad]
+RHO = 1.225
+SPEED = 100.0
+ALPHA = math.radians(5.0)
+ELLIPTIC_SPAN, ELLIPTIC_ROOT = 12.0, 2.546479089470325  # AR = 4 b / (pi c0) = 6
+RECT_SPAN, RECT_CHORD = 8.0, 1.0  # AR 8
+
+WORLD = """\
+world aerotest
+    earth Ground
+
+frame Ground : RootFrame                   # x forward, y right, z down
+
+frame Wing : Ground
+    position         cartesian input
+    velocity         input in Wing
+    angular_velocity input in Wing
+
+frame WakeAxes : Ground                    # a vortex pair along x, cores at y = -5 m and +5 m
+    position cartesian input
+
+wind Uniform : Ground
+    model    steady
+    velocity input
+
+wind Pair : WakeAxes
+    model       vortex_pair
+    profile     lamb_oseen
+    span        12.732395447351628 m       # (pi/4) b = 10 m between the cores
+    core_radius 0.5 m
+    circulation input
+
+aero Elliptic : Wing
+    density 1.225 kg/m^3
+surface EllipticWing : Elliptic
+    geometry   "elliptic.sections"
+    lift_slope 5.7 per_rad
+
+aero Elliptic2N : Wing
+    density 1.225 kg/m^3
+surface EllipticWing2N : Elliptic2N
+    geometry   "elliptic.sections"
+    lift_slope 5.7 per_rad
+    stations   80
+
+aero EllipticAligned : Wing
+    density 1.225 kg/m^3
+    wake    aligned
+surface EllipticWingAligned : EllipticAligned
+    geometry   "elliptic.sections"
+    lift_slope 5.7 per_rad
+
+aero Rect : Wing
+    density 1.225 kg/m^3
+surface RectWing : Rect
+    section    (0, -4, 0) m  chord 1 m
+    section    (0,  4, 0) m  chord 1 m
+    lift_slope 5.7 per_rad
+
+aero Rect2N : Wing
+    density input
+surface RectWing2N : Rect2N
+    section    (0, -4, 0) m  chord 1 m
+    section    (0,  4, 0) m  chord 1 m
+    lift_slope 5.7 per_rad
+    stations   80
+
+query elliptic       = aero_wrench of Elliptic in Wing
+query elliptic_2n    = aero_wrench of Elliptic2N in Wing
+query elliptic_delta = delta_wrench of Elliptic in Wing
+query elliptic_aligned = aero_wrench of EllipticAligned in Wing
+query rect           = aero_wrench of Rect in Wing
+query rect_2n        = aero_wrench of Rect2N in Wing
+query rect_delta     = delta_wrench of Rect in Wing
+query rect_mean_wind = mean_wind of Rect in Wing
+query rect_alpha     = angle_of_attack of RectWing
+query rect_gamma     = circulation of RectWing
+"""
+
+
+def _sections(count: int = 201) -> str:
+    """An elliptic planform, c = c0 sqrt(1 - (2y/b)^2), sampled at cosine-spaced y so the tips are
+    resolved; the tip chords are 1e-3 c0, as a chord must be positive."""
+    lines = ["worldc-sections 1", "units m rad"]
+    for k in range(count):
+        theta = math.pi * k / (count - 1)
+        y = -0.5 * ELLIPTIC_SPAN * math.cos(theta)
+        lines.append(f"0 {y!r} 0 {max(ELLIPTIC_ROOT * math.sin(theta), 1e-3 * ELLIPTIC_ROOT)!r} 0")
+    return "\n".join(lines) + "\n"
+
+
+def _elliptic_area(count: int = 201) -> float:
+    """The area of that planform as the compiler sees it: chords linear between sections."""
+    ys, cs = [], []
+    for k in range(count):
+        theta = math.pi * k / (count - 1)
+        ys.append(-0.5 * ELLIPTIC_SPAN * math.cos(theta))
+        cs.append(max(ELLIPTIC_ROOT * math.sin(theta), 1e-3 * ELLIPTIC_ROOT))
+    return float(np.trapz(cs, ys))
+
+
+ROLL_RATE = 0.2  # [rad/s], right wing down
+
+# Rows of the run: (name, wind (x, y, z), vortex circulation, WakeAxes position, roll rate).
+CASES = [
+    ("clean", (0, 0, 0), 0.0, (0, 0, 1.0), 0.0),
+    ("uniform", (3.0, -2.0, 1.5), 0.0, (0, 0, 1.0), 0.0),
+    ("symmetric", (0, 0, 0), 60.0, (0, 0, 1.0), 0.0),
+    ("vortex_left", (0, 0, 0), 60.0, (0, 2.5, 1.0), 0.0),  # the pair's left core (y = -5 in its axes) at y = -2.5
+    ("vortex_right", (0, 0, 0), 60.0, (0, -2.5, 1.0), 0.0),  # the mirror image of vortex_left
+    ("rolling", (0, 0, 0), 0.0, (0, 0, 1.0), ROLL_RATE),
+]
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("aero")
+    (folder / "aerotest.world").write_text(WORLD)
+    (folder / "elliptic.sections").write_text(_sections())
+    header = ["t", "Wing.position.x", "Wing.position.y", "Wing.position.z", "Wing.velocity.x", "Wing.velocity.y", "Wing.velocity.z",
+              "Wing.angular_velocity.x", "Wing.angular_velocity.y", "Wing.angular_velocity.z", "WakeAxes.position.x", "WakeAxes.position.y",
+              "WakeAxes.position.z", "Uniform.velocity.x", "Uniform.velocity.y", "Uniform.velocity.z", "Pair.circulation", "Rect2N.density"]
+    with open(folder / "in.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(header)
+        for k, (_, wind, circulation, wake, roll_rate) in enumerate(CASES):
+            # The wing moves forward and down (w = V sin alpha): the air meets it at +alpha.
+            writer.writerow([k, 0, 0, 0, SPEED * math.cos(ALPHA), 0, SPEED * math.sin(ALPHA), roll_rate, 0, 0, *wake, *wind, circulation, RHO])
+    env = {"XDG_CACHE_HOME": str(folder / "cache")}
+    done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=env)
+    assert done.returncode == 0, done.stderr
+    with open(folder / "out.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    return {name: {key: float(value) for key, value in row.items()} for (name, *_), row in zip(CASES, rows)}
+
+
+def _wrench(row, name):
+    return (np.array([row[f"{name}.force.{c}"] for c in "xyz"]), np.array([row[f"{name}.moment.{c}"] for c in "xyz"]))
+
+
+def _coefficients(row, name, area):
+    """(CL, CDi) from the force: lift normal to the air velocity in the x-z plane, drag along it."""
+    force, _ = _wrench(row, name)
+    q = 0.5 * RHO * SPEED**2
+    lift = force[0] * math.sin(ALPHA) - force[2] * math.cos(ALPHA)
+    drag = -force[0] * math.cos(ALPHA) - force[2] * math.sin(ALPHA)
+    return lift / (q * area), drag / (q * area)
+
+
+def glauert(aspect_ratio: float, a0: float, terms: int) -> tuple[float, float]:
+    """Lift slope and span efficiency of a rectangular wing by Glauert's monoplane equation, odd terms
+    only (symmetric loading), collocated on the half span: sum A_n sin(n t) (mu n + sin t) = mu a sin t."""
+    mu = a0 / (4.0 * aspect_ratio)  # c a0 / (4 b) with c = b / AR
+    theta = np.array([(j + 0.5) * math.pi / (2 * terms) for j in range(terms)])
+    n = np.arange(1, 2 * terms, 2)
+    matrix = np.sin(np.outer(theta, n)) * (mu * n[None, :] + np.sin(theta)[:, None])
+    a = np.linalg.solve(matrix, mu * 1.0 * np.sin(theta))  # alpha = 1 rad: A_n per radian
+    slope = math.pi * aspect_ratio * a[0]
+    efficiency = a[0] ** 2 / float(np.sum(n * a**2))
+    return slope, efficiency
+
+
+def glauert_roll_damping(span: float, chord: float, a0: float, roll_rate: float, terms: int = 60) -> float:
+    """Rolling moment [N m] of a rectangular wing rolling at p in level flow at SPEED, by Glauert's series
+    over the whole span (y = -b/2 cos t): the local angle grows by p y / V toward the wing going down.
+    With Gamma = 2 b V sum A_n sin(n t), the moment about +x, -integral of y rho V Gamma dy, is
+    rho V^2 b^3 pi A_2 / 8."""
+    mu = chord * a0 / (4.0 * span)
+    theta = np.array([(j + 1) * math.pi / (terms + 1) for j in range(terms)])
+    n = np.arange(1, terms + 1)
+    y = -0.5 * span * np.cos(theta)
+    matrix = np.sin(np.outer(theta, n)) * (mu * n[None, :] + np.sin(theta)[:, None])
+    a = np.linalg.solve(matrix, mu * (roll_rate * y / SPEED) * np.sin(theta))
+    return RHO * SPEED**2 * span**3 * math.pi * a[1] / 8.0
+
+
+def test_roll_rate_is_damped_as_glauert_says_and_is_no_delta(results):
+    """The element's twist reaches the solver: a roll rate gives the damping moment of lifting-line
+    theory (the angle-of-attack part cancels by symmetry), and no delta wrench (it is in both flows)."""
+    row = results["rolling"]
+    # Rolling moment from the roll rate alone: the difference to the same wing not rolling.
+    rolling = row["rect.moment.x"] - results["clean"]["rect.moment.x"]
+    expected = glauert_roll_damping(RECT_SPAN, RECT_CHORD, A0, ROLL_RATE)
+    assert expected < 0 and abs(rolling / expected - 1.0) < 0.01, (rolling, expected)
+    force, moment = _wrench(row, "rect_delta")
+    assert np.abs(moment).max() <= 1e-10 * abs(row["rect.force.z"]) * RECT_SPAN
+
+
+def test_elliptic_wing_against_prandtl(results):
+    area = _elliptic_area()
+    aspect = ELLIPTIC_SPAN**2 / area
+    assert abs(aspect - 6.0) < 0.01
+    cl, cdi = _coefficients(results["clean"], "elliptic", area)
+    prandtl = A0 / (1.0 + A0 / (math.pi * aspect))
+    assert abs(cl / ALPHA / prandtl - 1.0) < 0.01, (cl / ALPHA, prandtl)
+    efficiency = cl**2 / (math.pi * aspect * cdi)
+    assert abs(efficiency - 1.0) < 0.01, efficiency
+    # With the trailing vortices along the air velocity ('wake aligned'), the same within 1 %, and
+    # different: the option reaches the solver (fixed legs along -x shift the lift by about -0.2 %).
+    cl_aligned, cdi_aligned = _coefficients(results["clean"], "elliptic_aligned", area)
+    assert abs(cl_aligned / ALPHA / prandtl - 1.0) < 0.01 and abs(cl_aligned**2 / (math.pi * aspect * cdi_aligned) - 1.0) < 0.01
+    assert abs(cl_aligned / cl - 1.0) > 1e-4
+    # Twice the stations: closer to Prandtl, and within 0.5 % of the default.
+    cl_2n, _ = _coefficients(results["clean"], "elliptic_2n", area)
+    assert abs(cl_2n / cl - 1.0) < 0.005
+    assert abs(cl_2n / ALPHA / prandtl - 1.0) <= abs(cl / ALPHA / prandtl - 1.0)
+
+
+def test_rectangular_wing_against_glauert(results):
+    slope_40, e_40 = glauert(8.0, A0, 40)
+    slope, efficiency = glauert(8.0, A0, 80)
+    assert abs(slope_40 / slope - 1) < 1e-3 and abs(e_40 / efficiency - 1) < 1e-3  # the reference has converged
+    area = RECT_SPAN * RECT_CHORD
+    cl, cdi = _coefficients(results["clean"], "rect", area)
+    assert abs(cl / ALPHA / slope - 1.0) < 0.01, (cl / ALPHA, slope)
+    assert abs(cl**2 / (math.pi * 8.0 * cdi) / efficiency - 1.0) < 0.01, (cl**2 / (math.pi * 8.0 * cdi), efficiency)
+    cl_2n, _ = _coefficients(results["clean"], "rect_2n", area)
+    assert abs(cl_2n / cl - 1.0) < 0.005
+
+
+def test_clean_and_uniform_flows_give_no_delta(results):
+    for case in ("clean", "uniform"):
+        row = results[case]
+        for name, scale_name in (("elliptic_delta", "elliptic"), ("rect_delta", "rect")):
+            force, moment = _wrench(row, name)
+            full_force, _ = _wrench(row, scale_name)
+            scale = np.linalg.norm(full_force)
+            assert np.abs(force).max() <= 1e-10 * scale, (case, name, force)
+            assert np.abs(moment).max() <= 1e-10 * scale * RECT_SPAN, (case, name, moment)
+    # The uniform wind is the mean wind, and it changes the loads (it is not ignored).
+    assert np.allclose([results["uniform"][f"rect_mean_wind.{c}"] for c in "xyz"], (3.0, -2.0, 1.5), rtol=0, atol=1e-12)
+    assert abs(results["uniform"]["rect.force.z"] - results["clean"]["rect.force.z"]) > 100.0
+
+
+def test_symmetric_flow_has_no_side_force_roll_or_yaw(results):
+    row = results["symmetric"]
+    for name in ("rect", "rect_delta", "elliptic", "elliptic_delta"):
+        force, moment = _wrench(row, name)
+        lift_span = abs(row[name.split("_")[0] + ".force.z"]) * RECT_SPAN
+        assert abs(force[1]) <= 1e-12 * lift_span and abs(moment[0]) <= 1e-12 * lift_span and abs(moment[2]) <= 1e-12 * lift_span, (name, force, moment)
+    # The wake is felt: its downwash lowers the lift, and its non-uniformity (strongest near the cores,
+    # 1 m beyond the tips) gives a delta lift that is not small.
+    assert abs(row["rect.force.z"]) < 0.8 * abs(results["clean"]["rect.force.z"])
+    assert abs(row["rect_delta.force.z"]) > 0.01 * abs(row["rect.force.z"])
+
+
+def test_vortex_on_the_left_rolls_the_right_wing_down(results):
+    """The pair's left core (circulation +G about +x) at y = -2.5: outboard of it (the left wing tip) the
+    air rises, inboard (the rest of the span, toward the right core) it sinks. More lift on the left, less
+    on the right: a rolling moment about +x that puts the right wing down, L > 0 in x-forward, y-right,
+    z-down axes."""
+    left, right = results["vortex_left"], results["vortex_right"]
+    angle = [left[f"rect_alpha.{k}"] for k in range(1, 41)]
+    assert angle[0] > angle[-1]  # the left tip meets the air at a higher angle than the right tip
+    lift_span = abs(left["rect.force.z"]) * RECT_SPAN
+    assert left["rect_delta.moment.x"] > 1e-3 * lift_span
+    # The mirror image rolls the other way by as much; the lift is the same.
+    assert math.isclose(right["rect_delta.moment.x"], -left["rect_delta.moment.x"], rel_tol=1e-9)
+    assert math.isclose(right["rect.force.z"], left["rect.force.z"], rel_tol=1e-9)
+    assert math.isclose(right["rect_delta.force.y"], -left["rect_delta.force.y"], rel_tol=1e-9, abs_tol=1e-9 * lift_span)
+
+
+def test_spanwise_columns_are_described():
+    """describe lists one column per strip for the spanwise queries and the density input."""
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as folder:
+        (Path(folder) / "aerotest.world").write_text(WORLD)
+        (Path(folder) / "elliptic.sections").write_text(_sections())
+        code, out, err = run_cli("describe", str(Path(folder) / "aerotest.world"))
+    assert code == 0, err
+    assert "input  Rect2N.density  kg/m^3" in out
+    assert "output  rect_gamma.40  m^2/s  rect_gamma: circulation of strip 40 of 40" in out
+    assert "output  rect_gamma.41" not in out
+    assert "output  rect_delta.moment.x  N.m" in out
