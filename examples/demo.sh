@@ -1,10 +1,15 @@
 #!/bin/sh
-# The main job: installs what is missing, builds the refueling example with CMake (worldc generates its
-# C++98 at build time) and runs a short approach, printing relative poses. Build folder: build/demo.
+# The main job: installs what is missing, builds the refueling simulation with CMake (worldc generates
+# the world's C++98 at build time), flies the default approach (examples/refueling.scenario) to contact
+# and plots it. Build folder: build/demo; results: build/refueling-sim/. Models and outputs:
+# examples/README-simulation.md.
 set -eu
 cd "$(dirname "$0")/.."
 .ci/setup-debian
 cmake -S . -B build/demo -DCMAKE_BUILD_TYPE=Release -DWORLDC_BUILD_TESTS=OFF >/dev/null
-cmake --build build/demo -j "$(nproc 2>/dev/null || echo 2)" --target refueling_demo >/dev/null
-echo "== refueling: probe tip relative to the drogue (drogue axes), and the probe's WGS-84 position"
-build/demo/examples/refueling_demo
+cmake --build build/demo -j "$(nproc 2>/dev/null || echo 2)" --target refueling_sim >/dev/null
+echo "== refueling: the receiver flies its probe tip onto the tanker's drogue (range, closure, wind at the probe)"
+build/demo/examples/refueling_sim --output build/refueling-sim
+echo "== plots"
+/usr/bin/python3 examples/plot_refueling.py build/refueling-sim
+echo "== results in build/refueling-sim/: summary.txt, history.csv, circulation.csv, scenario.txt and the PNGs above"

@@ -1,0 +1,513 @@
+// The refueling simulation: the receiver flies its probe tip from a pre-contact position onto the
+// tanker's drogue through the tanker's wake, the receiver's bow wave, Dryden turbulence and a 1-cosine
+// vertical gust, using the generated refueling world in every step: its inputs are the two aircraft's
+// states and the drogue's, its queries the probe's error and rate relative to the drogue, the winds
+// at the probe and at the drogue, and the loads of the receiver's lifting line.
+//
+// Usage: refueling_sim [--scenario FILE] [--output DIR] [--KEY VALUE ...]; --help lists the keys.
+// Writes DIR/history.csv (one row per step), DIR/circulation.csv (the wing's spanwise circulation
+// and angle of attack at the start, at the peak delta rolling moment and at contact or the closest
+// approach), DIR/summary.txt (key = value) and DIR/scenario.txt (the parameters used). Exit status
+// 0 after a run (contact or not: see contact_reached), 1 if the world rejects an input or a file
+// cannot be written, 2 on a bad command line or scenario file.
+//
+// Models and parameters: examples/README-simulation.md.
+#include "refueling.hpp"
+
+#include "sim/aero.hpp"
+#include "sim/models.hpp"
+#include "sim/parameters.hpp"
+
+#include "worldc/geodesy.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+namespace {
+
+using worldc::Vec3;
+
+const double deg = worldc::pi / 180.0;
+
+// ---- The columns of history.csv (units and axes in examples/README-simulation.md).
+const char* const history_columns[] = {
+    "time", "contact", "phase", "aim_x",
+    "rel_x", "rel_y", "rel_z", "distance",
+    "closure_x", "closure_y", "closure_z",
+    "probe_wind_x", "probe_wind_y", "probe_wind_z",
+    "drogue_wind_x", "drogue_wind_y", "drogue_wind_z",
+    "drogue_wake_x", "drogue_wake_y", "drogue_wake_z",
+    "drogue_x", "drogue_y", "drogue_z",
+    "drogue_vx", "drogue_vy", "drogue_vz",
+    "drogue_eq_x", "drogue_eq_y", "drogue_eq_z",
+    "mean_wind_x", "mean_wind_y", "mean_wind_z",
+    "delta_fx", "delta_fy", "delta_fz",
+    "delta_mx", "delta_my", "delta_mz",
+    "baseline_fx", "baseline_fy", "baseline_fz",
+    "receiver_x", "receiver_y", "receiver_z",
+    "receiver_roll_deg", "receiver_pitch_deg", "receiver_yaw_deg",
+    "rate_cmd_x", "rate_cmd_y", "rate_cmd_z",
+    "accel_cmd_x", "accel_cmd_y", "accel_cmd_z",
+    "accel_x", "accel_y", "accel_z",
+};
+const std::size_t history_column_count = sizeof(history_columns) / sizeof(history_columns[0]);
+
+// One row of history.csv, filled in column order.
+class Row {
+public:
+    Row() : size_(0) {}
+    void clear() { size_ = 0; }
+    void add(double v)
+    {
+        if (size_ < history_column_count) {
+            values_[size_] = v;
+        }
+        ++size_;
+    }
+    void add(const Vec3& v)
+    {
+        add(v.x());
+        add(v.y());
+        add(v.z());
+    }
+    // Writes the row; returns the number of values that are not finite.
+    long write(std::FILE* out) const
+    {
+        if (size_ != history_column_count) {
+            std::fprintf(stderr, "refueling_sim: internal error: %lu history values for %lu columns\n",
+                         static_cast<unsigned long>(size_), static_cast<unsigned long>(history_column_count));
+            std::abort();
+        }
+        long bad = 0;
+        for (std::size_t i = 0; i < size_; ++i) {
+            if (!worldc::is_finite(values_[i])) {
+                ++bad;
+            }
+            std::fprintf(out, i == 0 ? "%.10g" : ",%.10g", values_[i]);
+        }
+        std::fputc('\n', out);
+        return bad;
+    }
+
+private:
+    double values_[history_column_count];
+    std::size_t size_;
+};
+
+// The extremes the summary reports.
+struct Statistics {
+    long steps;
+    long nan_count;
+    bool contact_reached;
+    double contact_time;
+    Vec3 contact_rel;
+    Vec3 contact_closure;
+    double min_distance, min_distance_time;
+    double max_delta_force, max_delta_force_time;
+    double max_delta_moment, max_delta_moment_time;
+    Vec3 max_abs_delta_force, max_abs_delta_moment;
+    double max_abs_delta_rolling_moment_time;
+    Vec3 drogue_min, drogue_max;
+    double drogue_max_deviation;
+    double max_probe_wind, max_drogue_wind;
+    double drogue_peak_updraft, drogue_peak_updraft_time;
+    double max_bank;
+    double max_abs_accel_cmd;
+};
+
+void reset(Statistics& s)
+{
+    s.steps = 0;
+    s.nan_count = 0;
+    s.contact_reached = false;
+    s.contact_time = 0.0;
+    s.contact_rel = Vec3::Zero();
+    s.contact_closure = Vec3::Zero();
+    s.min_distance = 1e300;
+    s.min_distance_time = 0.0;
+    s.max_delta_force = s.max_delta_force_time = 0.0;
+    s.max_delta_moment = s.max_delta_moment_time = 0.0;
+    s.max_abs_delta_force = s.max_abs_delta_moment = Vec3::Zero();
+    s.max_abs_delta_rolling_moment_time = 0.0;
+    s.drogue_min = Vec3::Constant(1e300);
+    s.drogue_max = Vec3::Constant(-1e300);
+    s.drogue_max_deviation = 0.0;
+    s.max_probe_wind = s.max_drogue_wind = 0.0;
+    s.drogue_peak_updraft = -1e300;
+    s.drogue_peak_updraft_time = 0.0;
+    s.max_bank = 0.0;
+    s.max_abs_accel_cmd = 0.0;
+}
+
+// mkdir -p.
+bool make_directories(const std::string& path)
+{
+    for (std::string::size_type i = 1; i <= path.size(); ++i) {
+        if (i == path.size() || path[i] == '/') {
+            const std::string prefix = path.substr(0, i);
+            if (::mkdir(prefix.c_str(), 0777) != 0 && errno != EEXIST) {
+                return false;
+            }
+        }
+    }
+    struct stat info;
+    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+std::FILE* open_output(const std::string& dir, const char* name)
+{
+    const std::string path = dir + "/" + name;
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (f == 0) {
+        std::fprintf(stderr, "refueling_sim: cannot write %s\n", path.c_str());
+    }
+    return f;
+}
+
+void set_tanker_inputs(const sim::TankerState& tanker, refueling::Inputs& inputs)
+{
+    inputs.TankerCarriedNED.position = tanker.position;
+    inputs.TankerCarriedNED.velocity = worldc::to_cartesian(tanker.velocity_ned);
+    inputs.TankerBody.orientation = tanker.attitude;
+    inputs.TankerBody.velocity = worldc::to_cartesian(tanker.velocity_body);
+    inputs.TankerBody.angular_velocity = worldc::to_cartesian(tanker.omega_body);
+}
+
+void set_receiver_inputs(const sim::ReceiverKinematics& receiver, refueling::Inputs& inputs)
+{
+    inputs.ReceiverCarriedNED.position = receiver.position;
+    inputs.ReceiverCarriedNED.velocity = worldc::to_cartesian(receiver.velocity_ned);
+    inputs.ReceiverBody.orientation = receiver.attitude;
+    inputs.ReceiverBody.velocity = worldc::to_cartesian(receiver.velocity_body);
+    inputs.ReceiverBody.angular_velocity = worldc::to_cartesian(receiver.omega_body);
+    inputs.ReceiverBowWave.airspeed = receiver.airspeed;
+}
+
+// The air velocity relative to the drogue, T axes: the wind minus the tanker's velocity (the drogue's
+// own motion relative to the hose exit and the tanker's 2e-5 rad/s rotation are left out of its drag).
+Vec3 air_at_drogue(const Vec3& wind, const sim::TankerState& tanker)
+{
+    return wind - tanker.velocity_body;
+}
+
+void write_snapshot(std::FILE* out, const char* label, const sim::WingSnapshot& s)
+{
+    for (std::size_t i = 0; i < s.count; ++i) {
+        std::fprintf(out, "%s,%.10g,%lu,%.10g,%.10g,%.10g,%.10g,%.10g\n", label, s.time, static_cast<unsigned long>(i),
+                     s.x[i], s.y[i], s.z[i], s.circulation[i], s.alpha[i] / deg);
+    }
+}
+
+void write_vector(std::FILE* out, const char* key, const Vec3& v)
+{
+    std::fprintf(out, "%s_x = %.10g\n%s_y = %.10g\n%s_z = %.10g\n", key, v.x(), key, v.y(), key, v.z());
+}
+
+int fail_status(long step, const worldc::Status& status)
+{
+    std::fprintf(stderr, "refueling_sim: step %ld: the world rejected an input: %s field %s %s\n", step,
+                 status.element(), status.field(), status.what());
+    return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    sim::Parameters p;
+    sim::set_defaults(p);
+    std::string error;
+    const int parsed = sim::parse_command_line(argc, argv, p, error);
+    if (parsed == 1) {
+        return 0;
+    }
+    if (parsed == 2) {
+        std::fprintf(stderr, "refueling_sim: error: %s\n", error.c_str());
+        return 2;
+    }
+    if (!make_directories(p.output)) {
+        std::fprintf(stderr, "refueling_sim: cannot create the output directory %s\n", p.output.c_str());
+        return 1;
+    }
+    std::FILE* history = open_output(p.output, "history.csv");
+    if (history == 0) {
+        return 1;
+    }
+    static char history_buffer[1 << 16];  // static: it must outlive the stream; no allocation on the first write
+    std::setvbuf(history, history_buffer, _IOFBF, sizeof(history_buffer));
+    sim::WingSnapshot start_wing, peak_roll_wing, closest_wing;  // the wing at the start, at the peak
+                                                                // delta rolling moment, at contact or closest
+
+    // ---- The models.
+    const double dt = p.dt;
+    sim::TankerFlight flight(worldc::geodetic(p.tanker_latitude_deg * deg, p.tanker_longitude_deg * deg, p.tanker_height),
+                             p.tanker_speed, p.tanker_heading_deg * deg, p.tanker_pitch_deg * deg);
+    const sim::DrogueModel drogue_model = {p.hose_length, p.drogue_drag_area, p.drogue_mass, p.drogue_time_constant,
+                                           p.air_density};
+    sim::Drogue drogue(drogue_model);
+    const sim::ReceiverModel receiver_model = {
+        p.receiver_mass, p.receiver_reference_area, p.receiver_lift_slope, p.receiver_side_force_slope,
+        p.receiver_drag_coefficient, p.receiver_roll_inertia, p.receiver_trim_alpha_deg * deg,
+        p.receiver_speed_time_constant, p.receiver_heave_time_constant, p.receiver_roll_frequency,
+        p.receiver_roll_damping, p.receiver_max_bank_deg * deg, p.receiver_disturbance_time_constant, p.air_density};
+    const sim::GuidanceLaw guidance = {p.closure_rate_limit, p.alignment_rate_limit, p.position_time_constant,
+                                       p.velocity_time_constant, p.integral_time_constant, p.rate_filter_time_constant,
+                                       p.acceleration_limit, p.precontact_distance, p.push_in, p.capture_radius,
+                                       p.capture_rate, p.abort_radius, p.navigation_gain, p.minimum_time_to_go};
+    sim::Receiver receiver(receiver_model, guidance);
+
+    refueling::World world;
+    refueling::Inputs inputs;
+    worldc::Status status;
+    sim::ReceiverKinematics kinematics;
+    inputs.TankerVortices.airspeed = p.tanker_speed;
+    inputs.Turbulence.airspeed = p.tanker_speed;
+    inputs.Turbulence.time_step = 0.0;
+
+    // ---- The start: the drogue at its equilibrium, the receiver at rest relative to the tanker with
+    // its probe tip at (start_x, start_y, start_z) from the drogue. The probe's lever arm and the hose
+    // exit come from the world: place, query the probe's error, move by it (a translation moves the
+    // probe by the same vector), repeat while the drogue settles in the receiver's bow wave.
+    const Vec3 still_air = drogue_model.equilibrium(-flight.state().velocity_body, flight.state().gravity_body);
+    drogue.start(still_air);
+    receiver.place(Vec3(-60.0, 8.0, 6.0));
+    const Vec3 start_error(p.start_x, p.start_y, p.start_z);
+    for (int k = 0; k < 5; ++k) {
+        set_tanker_inputs(flight.state(), inputs);
+        inputs.Drogue.position = worldc::to_cartesian(drogue.position());
+        inputs.Drogue.velocity = worldc::to_cartesian(drogue.velocity());
+        receiver.kinematics(flight.state(), 0.0, kinematics);
+        set_receiver_inputs(kinematics, inputs);
+        const refueling::View& view = world.synchronize(inputs, status);
+        if (!status.is_ok()) {
+            return fail_status(0, status);
+        }
+        receiver.move(start_error - view.probe_in_drogue().position().xyz());
+        drogue.start(drogue_model.equilibrium(air_at_drogue(view.wind_at_drogue().xyz(), flight.state()),
+                                              flight.state().gravity_body));
+        sim::AeroLoads start_loads;
+        sim::read_aero_loads(view, start_loads);
+        receiver.trim(kinematics, start_loads.mean_wind, start_loads.delta_force, start_loads.delta_moment,
+                      view.closure_velocity().xyz());
+    }
+    const Vec3 drogue_start = drogue.position();
+
+    // ---- The run.
+    for (std::size_t i = 0; i < history_column_count; ++i) {
+        std::fprintf(history, i == 0 ? "%s" : ",%s", history_columns[i]);
+    }
+    std::fputc('\n', history);
+    if (p.progress != 0.0) {
+        std::printf("refueling_sim: probe tip from (%.1f, %.1f, %.1f) m of the drogue, dt = %g s, output %s/\n",
+                    p.start_x, p.start_y, p.start_z, dt, p.output.c_str());
+        std::printf("%7s %10s %13s   %s\n", "t [s]", "range [m]", "closure [m/s]", "wind at probe x, y, z [m/s]");
+    }
+    Statistics stats;
+    reset(stats);
+    Row row;
+    sim::AeroLoads loads;
+    const long last_step = static_cast<long>(std::floor(p.duration / dt + 0.5));
+    long printed_second = -1;
+    double final_distance = 0.0;
+    const std::clock_t clock_start = std::clock();
+    for (long n = 0;; ++n) {
+        const double t = n * dt;
+        const sim::TankerState& tanker = flight.state();
+        set_tanker_inputs(tanker, inputs);
+        inputs.Drogue.position = worldc::to_cartesian(drogue.position());
+        inputs.Drogue.velocity = worldc::to_cartesian(drogue.velocity());
+        receiver.kinematics(tanker, n == 0 ? 0.0 : dt, kinematics);
+        set_receiver_inputs(kinematics, inputs);
+        inputs.Turbulence.time_step = n == 0 ? 0.0 : dt;
+        const refueling::View& view = world.synchronize(inputs, status);
+        if (!status.is_ok()) {
+            return fail_status(n, status);
+        }
+
+        // ---- What the world says.
+        const Vec3 rel = view.probe_in_drogue().position().xyz();
+        const Vec3 closure = view.closure_velocity().xyz();
+        const Vec3 probe_wind = view.wind_at_probe().xyz();
+        const Vec3 drogue_wind = view.wind_at_drogue().xyz();
+        const Vec3 drogue_wake = view.wake_at_drogue().xyz();
+        const refueling::receiver_in_tanker_type pose = view.receiver_in_tanker();
+        const worldc::Euler321 attitude = pose.orientation().euler321();
+        sim::read_aero_loads(view, loads);
+        const double distance = rel.norm();
+        const bool contact = distance < p.contact_tolerance;
+        final_distance = distance;
+        const Vec3 equilibrium = drogue_model.equilibrium(air_at_drogue(drogue_wind, tanker), tanker.gravity_body);
+
+        // ---- Statistics and snapshots.
+        ++stats.steps;
+        if (n == 0) {
+            sim::read_wing(view, t, start_wing);
+            sim::read_wing(view, t, peak_roll_wing);
+        }
+        if (distance < stats.min_distance) {
+            stats.min_distance = distance;
+            stats.min_distance_time = t;
+            sim::read_wing(view, t, closest_wing);
+        }
+        if (contact && !stats.contact_reached) {
+            stats.contact_reached = true;
+            stats.contact_time = t;
+            stats.contact_rel = rel;
+            stats.contact_closure = closure;
+            receiver.guidance().set_contact();
+        }
+        if (loads.delta_force.norm() > stats.max_delta_force) {
+            stats.max_delta_force = loads.delta_force.norm();
+            stats.max_delta_force_time = t;
+        }
+        if (loads.delta_moment.norm() > stats.max_delta_moment) {
+            stats.max_delta_moment = loads.delta_moment.norm();
+            stats.max_delta_moment_time = t;
+        }
+        if (std::fabs(loads.delta_moment.x()) > stats.max_abs_delta_moment.x()) {
+            stats.max_abs_delta_rolling_moment_time = t;
+            sim::read_wing(view, t, peak_roll_wing);
+        }
+        stats.max_abs_delta_force = stats.max_abs_delta_force.cwiseMax(loads.delta_force.cwiseAbs());
+        stats.max_abs_delta_moment = stats.max_abs_delta_moment.cwiseMax(loads.delta_moment.cwiseAbs());
+        stats.drogue_min = stats.drogue_min.cwiseMin(drogue.position());
+        stats.drogue_max = stats.drogue_max.cwiseMax(drogue.position());
+        const double deviation = (drogue.position() - drogue_start).norm();
+        stats.drogue_max_deviation = deviation > stats.drogue_max_deviation ? deviation : stats.drogue_max_deviation;
+        stats.max_probe_wind = probe_wind.norm() > stats.max_probe_wind ? probe_wind.norm() : stats.max_probe_wind;
+        stats.max_drogue_wind = drogue_wind.norm() > stats.max_drogue_wind ? drogue_wind.norm() : stats.max_drogue_wind;
+        const double updraft = drogue_wake.z() - drogue_wind.z();  // upward wind at the drogue, the wake left out
+        if (updraft > stats.drogue_peak_updraft) {
+            stats.drogue_peak_updraft = updraft;
+            stats.drogue_peak_updraft_time = t;
+        }
+        const double bank = std::fabs(receiver.bank());
+        stats.max_bank = bank > stats.max_bank ? bank : stats.max_bank;
+        const double accel_cmd = receiver.command().cwiseAbs().maxCoeff();
+        stats.max_abs_accel_cmd = accel_cmd > stats.max_abs_accel_cmd ? accel_cmd : stats.max_abs_accel_cmd;
+
+        // ---- Receiver: guidance and dynamics over [t, t + dt] (its command columns are this step's).
+        const bool done = (stats.contact_reached && t >= stats.contact_time + p.hold_time - 0.5 * dt) || n >= last_step;
+        if (!done) {
+            receiver.step(kinematics, rel, closure, loads.mean_wind, loads.delta_force, loads.delta_moment, dt);
+        }
+
+        row.clear();
+        row.add(t);
+        row.add(contact ? 1.0 : 0.0);
+        row.add(static_cast<double>(receiver.guidance().phase()));
+        row.add(receiver.guidance().aim_x());
+        row.add(rel);
+        row.add(distance);
+        row.add(closure);
+        row.add(probe_wind);
+        row.add(drogue_wind);
+        row.add(drogue_wake);
+        row.add(drogue.position());
+        row.add(drogue.velocity());
+        row.add(equilibrium);
+        row.add(loads.mean_wind);
+        row.add(loads.delta_force);
+        row.add(loads.delta_moment);
+        row.add(receiver.baseline());
+        row.add(pose.position().xyz());
+        row.add(attitude.roll / deg);
+        row.add(attitude.pitch / deg);
+        row.add(attitude.yaw / deg);
+        row.add(receiver.guidance().rate_command());
+        row.add(receiver.command());
+        row.add(receiver.acceleration());
+        stats.nan_count += row.write(history);
+
+        const long second = static_cast<long>(std::floor(t + 1e-9));
+        if (p.progress != 0.0 && second > printed_second) {
+            std::printf("%7.2f %10.3f %13.3f   (%6.2f, %6.2f, %6.2f)\n", t, distance, closure.x(), probe_wind.x(),
+                        probe_wind.y(), probe_wind.z());
+            printed_second = second;
+        }
+        if (p.progress != 0.0 && contact && stats.contact_time == t) {
+            std::printf("%7.2f contact: |probe tip - drogue| = %.3f m < %.3f m, closure %.3f m/s\n", t, distance,
+                        p.contact_tolerance, closure.x());
+        }
+        if (done) {
+            break;
+        }
+        drogue.step(equilibrium, dt);
+        flight.advance(dt);
+    }
+    const double cpu_time = static_cast<double>(std::clock() - clock_start) / CLOCKS_PER_SEC;
+    const double final_time = (stats.steps - 1) * dt;
+    if (std::fclose(history) != 0) {
+        std::fprintf(stderr, "refueling_sim: cannot write %s/history.csv\n", p.output.c_str());
+        return 1;
+    }
+
+    // ---- circulation.csv, summary.txt, scenario.txt.
+    std::FILE* circulation = open_output(p.output, "circulation.csv");
+    if (circulation == 0) {
+        return 1;
+    }
+    std::fprintf(circulation, "snapshot,time,strip,station_x,station_y,station_z,circulation,alpha_deg\n");
+    write_snapshot(circulation, "start", start_wing);
+    write_snapshot(circulation, "peak_rolling_moment", peak_roll_wing);
+    write_snapshot(circulation, stats.contact_reached ? "contact" : "closest_approach", closest_wing);
+    std::fclose(circulation);
+
+    std::FILE* summary = open_output(p.output, "summary.txt");
+    if (summary == 0) {
+        return 1;
+    }
+    std::FILE* out = summary;
+    std::fprintf(out, "# refueling_sim: the default scenario unless scenario.txt says otherwise. SI units.\n");
+    std::fprintf(out, "contact_reached = %d\n", stats.contact_reached ? 1 : 0);
+    std::fprintf(out, "contact_time = %.10g\n", stats.contact_reached ? stats.contact_time : -1.0);
+    std::fprintf(out, "contact_tolerance = %.10g\n", p.contact_tolerance);
+    write_vector(out, "contact_rel", stats.contact_rel);
+    write_vector(out, "contact_closure", stats.contact_closure);
+    std::fprintf(out, "final_time = %.10g\n", final_time);
+    std::fprintf(out, "final_distance = %.10g\n", final_distance);
+    std::fprintf(out, "min_distance = %.10g\nmin_distance_time = %.10g\n", stats.min_distance, stats.min_distance_time);
+    std::fprintf(out, "steps = %ld\ndt = %.10g\nnan_count = %ld\n", stats.steps, dt, stats.nan_count);
+    std::fprintf(out, "max_delta_force = %.10g\nmax_delta_force_time = %.10g\n", stats.max_delta_force, stats.max_delta_force_time);
+    std::fprintf(out, "max_delta_moment = %.10g\nmax_delta_moment_time = %.10g\n", stats.max_delta_moment, stats.max_delta_moment_time);
+    write_vector(out, "max_abs_delta_force", stats.max_abs_delta_force);
+    write_vector(out, "max_abs_delta_moment", stats.max_abs_delta_moment);
+    std::fprintf(out, "max_abs_delta_rolling_moment_time = %.10g\n", stats.max_abs_delta_rolling_moment_time);
+    write_vector(out, "drogue_still_air", still_air);
+    write_vector(out, "drogue_start", drogue_start);
+    std::fprintf(out, "drogue_wake_offset = %.10g\n", (drogue_start - still_air).norm());
+    write_vector(out, "drogue_excursion", stats.drogue_max - stats.drogue_min);
+    std::fprintf(out, "drogue_max_deviation = %.10g\n", stats.drogue_max_deviation);
+    std::fprintf(out, "drogue_peak_updraft = %.10g\ndrogue_peak_updraft_time = %.10g\n", stats.drogue_peak_updraft,
+                 stats.drogue_peak_updraft_time);
+    std::fprintf(out, "max_probe_wind = %.10g\nmax_drogue_wind = %.10g\n", stats.max_probe_wind, stats.max_drogue_wind);
+    std::fprintf(out, "max_bank_deg = %.10g\nmax_abs_accel_cmd = %.10g\n", stats.max_bank / deg, stats.max_abs_accel_cmd);
+    std::fprintf(out, "attempts = %d\n", receiver.guidance().attempts());
+    std::fprintf(out, "wing_strips = %lu\n", static_cast<unsigned long>(start_wing.count));
+    std::fprintf(out, "cpu_time = %.4g\n", cpu_time);
+    std::fclose(summary);
+
+    std::FILE* scenario = open_output(p.output, "scenario.txt");
+    if (scenario == 0) {
+        return 1;
+    }
+    std::fprintf(scenario, "# The parameters of this run (refueling_sim --scenario accepts this file).\n");
+    sim::write_scenario(scenario, p);
+    std::fclose(scenario);
+
+    if (p.progress != 0.0) {
+        if (stats.contact_reached) {
+            std::printf("contact at t = %.2f s; results in %s/\n", stats.contact_time, p.output.c_str());
+        } else {
+            std::printf("no contact in %.2f s (closest %.3f m at t = %.2f s); results in %s/\n", final_time,
+                        stats.min_distance, stats.min_distance_time, p.output.c_str());
+        }
+    }
+    return 0;
+}

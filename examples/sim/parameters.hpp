@@ -1,0 +1,94 @@
+// The parameters of the refueling simulation: one table of keys with their defaults, units, limits and
+// meanings (parameters.cpp), read from `key = value` scenario files and `--key value` options.
+// Lengths in metres, times in seconds, angles in degrees where the key ends in _deg (converted to
+// radians by the user of the value), everything else SI.
+#ifndef REFUELING_SIM_PARAMETERS_HPP
+#define REFUELING_SIM_PARAMETERS_HPP
+
+#include <cstdio>
+#include <string>
+
+namespace sim {
+
+struct Parameters {
+    // Run
+    double duration;             // longest simulated time [s]
+    double dt;                   // fixed time step [s]
+    double hold_time;            // simulated time kept after the first contact [s]
+    double contact_tolerance;    // contact when |probe - drogue| < this [m]
+    double progress;             // 1: one progress line per simulated second, 0: none
+    // Tanker: straight and level flight along a rhumb line
+    double tanker_latitude_deg;  // start [deg]
+    double tanker_longitude_deg; // start [deg]
+    double tanker_height;        // above the WGS-84 ellipsoid [m]
+    double tanker_speed;         // ground speed = true airspeed (no mean wind) [m/s]
+    double tanker_heading_deg;   // [deg], clockwise from north
+    double tanker_pitch_deg;     // trim pitch attitude [deg]
+    // Start: probe tip relative to the drogue, drogue axes (x forward, y right, z down)
+    double start_x;              // [m]
+    double start_y;              // [m]
+    double start_z;              // [m]
+    double air_density;          // for the drogue's drag and the receiver's dynamic pressure [kg/m^3]
+    // Drogue
+    double hose_length;          // hose exit to drogue, straight [m]
+    double drogue_drag_area;     // Cd A [m^2]
+    double drogue_mass;          // the drogue and the share of the hose it carries [kg]
+    double drogue_time_constant; // first-order lag toward the equilibrium [s]
+    // Receiver: point mass with a roll degree of freedom
+    double receiver_mass;               // [kg]
+    double receiver_reference_area;     // S [m^2]
+    double receiver_lift_slope;         // dCL/dalpha of wing and tail on S [1/rad]
+    double receiver_side_force_slope;   // dCY/dbeta on S [1/rad]
+    double receiver_drag_coefficient;   // CD on S
+    double receiver_roll_inertia;       // I_xx [kg m^2]
+    double receiver_trim_alpha_deg;     // pitch attitude above the flight path [deg]
+    double receiver_speed_time_constant;  // thrust response, x [s]
+    double receiver_heave_time_constant;  // flight-path response, z [s]
+    double receiver_roll_frequency;     // closed-loop bank response [rad/s]
+    double receiver_roll_damping;       // its damping ratio
+    double receiver_max_bank_deg;       // [deg]
+    double receiver_disturbance_time_constant;  // lag of the flight control's disturbance estimate [s]
+    // Guidance
+    double closure_rate_limit;      // |commanded closure rate| along drogue x [m/s]
+    double alignment_rate_limit;    // |commanded rate| along drogue y and z [m/s]
+    double position_time_constant;  // position loop: commanded rate = error / this [s]
+    double velocity_time_constant;  // velocity loop: acceleration = rate error / this [s]
+    double integral_time_constant;  // velocity loop integral time [s]
+    double acceleration_limit;      // per axis [m/s^2]
+    double rate_filter_time_constant;  // first-order filter of the measured error rate [s]
+    double precontact_distance;     // the pre-contact position lies this far behind the drogue [m]
+    double push_in;                 // while closing, the aim point lies this far beyond the drogue [m]
+    double capture_radius;          // closing starts within this lateral-vertical error [m]
+    double capture_rate;            // and below this lateral-vertical rate [m/s]
+    double abort_radius;            // closing stops beyond this lateral-vertical error [m]
+    double navigation_gain;         // N of the zero-effort-miss law while closing [-]
+    double minimum_time_to_go;      // its smallest time to go [s]
+
+    std::string output;             // output directory
+};
+
+// The embedded defaults (the values of examples/refueling.scenario).
+void set_defaults(Parameters& parameters);
+
+// Reads `key = value` lines ('#' starts a comment) into parameters. On an error returns false with a
+// message "FILE:LINE: ..." in error.
+bool read_scenario(const char* path, Parameters& parameters, std::string& error);
+
+// Sets one parameter from its text; false with a message on an unknown key or a bad value.
+bool set_parameter(const std::string& key, const std::string& value, Parameters& parameters,
+                   std::string& error);
+
+// Checks the relations between parameters (those one key's limits cannot express).
+bool check_parameters(const Parameters& parameters, std::string& error);
+
+// Every parameter as a scenario file: "key = value  # [unit] meaning" lines.
+void write_scenario(std::FILE* out, const Parameters& parameters);
+
+// The command line: --scenario FILE (applied first), --output DIR, --KEY VALUE (in order), --help,
+// --print-scenario. Returns 0 to run, 1 when help or the scenario was printed (exit 0), 2 on an
+// error (message in error).
+int parse_command_line(int argc, char** argv, Parameters& parameters, std::string& error);
+
+}  // namespace sim
+
+#endif  // REFUELING_SIM_PARAMETERS_HPP

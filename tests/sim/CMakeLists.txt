@@ -1,0 +1,32 @@
+# The refueling simulation (examples/refueling_sim.cpp, examples/README-simulation.md): a copy built
+# against the tests' own generated refueling world (tests/generated), so that it also runs under the
+# sanitizers. check_sim.py runs it with its defaults into a temporary folder and checks the numbers of
+# summary.txt and history.csv and the PNGs of examples/plot_refueling.py; and checks its command line.
+set(sim_sources ${PROJECT_SOURCE_DIR}/examples)
+add_executable(sim_refueling
+  ${sim_sources}/refueling_sim.cpp
+  ${sim_sources}/sim/models.cpp
+  ${sim_sources}/sim/parameters.cpp)
+target_link_libraries(sim_refueling PRIVATE generated_refueling)
+target_compile_options(sim_refueling PRIVATE -std=c++98 ${WORLDC_STRICT_FLAGS})
+
+add_test(NAME sim.refueling_default_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py run $<TARGET_FILE:sim_refueling>
+          ${sim_sources}/plot_refueling.py)
+add_test(NAME sim.refueling_command_line
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py command-line $<TARGET_FILE:sim_refueling>
+          ${sim_sources}/refueling.scenario)
+set_tests_properties(sim.refueling_default_run sim.refueling_command_line PROPERTIES TIMEOUT 120)
+
+# No heap allocation per step: the number of heap calls of a run (counted by count_malloc, loaded with
+# LD_PRELOAD) does not depend on its number of steps. Not under the sanitizers, which replace malloc.
+if(NOT WORLDC_SANITIZE)
+  add_library(sim_count_malloc MODULE count_malloc.cpp)
+  set_target_properties(sim_count_malloc PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(sim_count_malloc PRIVATE -Wall -Wextra -Werror)
+  target_link_libraries(sim_count_malloc PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME sim.refueling_no_heap_per_step
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py heap $<TARGET_FILE:sim_refueling>
+            $<TARGET_FILE:sim_count_malloc>)
+  set_tests_properties(sim.refueling_no_heap_per_step PROPERTIES TIMEOUT 60)
+endif()

@@ -1,0 +1,232 @@
+#!/usr/bin/python3
+"""Checks of the refueling simulation (examples/refueling_sim.cpp), run by ctest (tests/sim).
+
+    check_sim.py run SIM PLOT_SCRIPT           the default scenario into a temporary folder: the numbers
+                                               of summary.txt, history.csv and circulation.csv, then the
+                                               PNGs of the plot script
+    check_sim.py command-line SIM SCENARIO     errors exit with 2, the options override the scenario file,
+                                               SCENARIO (examples/refueling.scenario) holds the defaults
+    check_sim.py heap SIM COUNTER              runs of 101 and 2001 steps make the same number of heap
+                                               calls (COUNTER: count_malloc, loaded with LD_PRELOAD)
+
+Each failed check is printed; exit 1 if any failed.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+failures: list[str] = []
+
+
+def check(condition: bool, message: str) -> None:
+    """Records and prints a failed check."""
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+
+
+def read_key_values(text: str) -> dict[str, str]:
+    """`key = value` lines, '#' comments removed."""
+    values: dict[str, str] = {}
+    for line in text.splitlines():
+        line = line.split("#", 1)[0]
+        if "=" in line:
+            key, value = line.split("=", 1)
+            values[key.strip()] = value.strip()
+    return values
+
+
+def read_history(path: Path) -> tuple[list[str], list[list[float]]]:
+    """history.csv: its header and its rows of numbers."""
+    with path.open(newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        rows = [[float(v) for v in row] for row in reader]
+    return header, rows
+
+
+def run(sim: str, *args: str) -> subprocess.CompletedProcess:
+    """Runs the simulation with args, capturing its output."""
+    return subprocess.run([sim, *args], capture_output=True, text=True, timeout=100)
+
+
+def check_default_run(sim: str, plot: str) -> None:
+    """The default scenario: its results and its plots (module docstring)."""
+    with tempfile.TemporaryDirectory(prefix="refueling_sim_") as tmp:
+        out = Path(tmp) / "results"
+        done = run(sim, "--output", str(out))
+        check(done.returncode == 0, f"refueling_sim exit {done.returncode}: {done.stderr.strip()}")
+        if done.returncode != 0:
+            return
+        s = {k: float(v) for k, v in read_key_values((out / "summary.txt").read_text()).items()}
+        header, rows = read_history(out / "history.csv")
+        col = {name: i for i, name in enumerate(header)}
+
+        def column(name: str) -> list[float]:
+            return [r[col[name]] for r in rows]
+
+        tol = s["contact_tolerance"]
+        # Contact, and the run ends there (hold_time 0).
+        check(s["contact_reached"] == 1, "contact reached")
+        check(s["final_distance"] < tol, f"final distance {s['final_distance']} < tolerance {tol}")
+        check(0 < s["contact_time"] < 60, f"contact time {s['contact_time']} in (0, 60) s")
+        check(abs(s["final_time"] - s["contact_time"]) < 1e-9, "the run stops at contact")
+        check(s["attempts"] >= 1, "at least one closing attempt")
+        check(s["contact_closure_x"] > 0.3, f"the probe meets the drogue closing ({s['contact_closure_x']} m/s)")
+        # history.csv: finite, one row per step, time strictly increasing by dt.
+        check(s["nan_count"] == 0, "nan_count = 0")
+        check(len(rows) == s["steps"] and len(rows) > 100, f"{len(rows)} history rows for {s['steps']} steps")
+        check(all(len(r) == len(header) for r in rows), "every history row is complete")
+        bad = [(i, header[j]) for i, r in enumerate(rows) for j, v in enumerate(r) if not math.isfinite(v)]
+        check(not bad, f"every history value finite (first bad: {bad[:3]})")
+        t = column("time")
+        steps = [b - a for a, b in zip(t, t[1:])]
+        check(all(d > 0 for d in steps), "time strictly increasing")
+        check(all(abs(d - s["dt"]) < 1e-9 for d in steps), "time advances by dt")
+        contact = column("contact")
+        check(contact[-1] == 1 and all(c == 0 for c in contact[:-1]), "contact flag: 0 until the last row")
+        check(abs(column("distance")[-1] - s["final_distance"]) < 1e-9, "the last distance is final_distance")
+        # Every row's distance is the norm of the relative position.
+        check(all(abs(math.dist((0, 0, 0), (r[col["rel_x"]], r[col["rel_y"]], r[col["rel_z"]])) - r[col["distance"]]) < 1e-6
+                  for r in rows), "distance = |rel|")
+        # The start: the probe at (-15, 1, 3) m from the drogue, at rest relative to it.
+        first = rows[0]
+        check(all(abs(first[col["rel_" + k]] - v) < 0.01 for k, v in zip("xyz", (-15.0, 1.0, 3.0))),
+              "the probe starts at (-15, 1, 3) m from the drogue")
+        # The drogue, displaced by the wind: the tanker's wake at the start, then turbulence, gust and bow wave.
+        check(s["drogue_wake_offset"] > 0.5, f"the wake displaces the drogue ({s['drogue_wake_offset']} m)")
+        check(s["drogue_excursion_y"] > 0.3, f"lateral drogue excursion {s['drogue_excursion_y']} m")
+        check(s["drogue_excursion_z"] > 0.3, f"vertical drogue excursion {s['drogue_excursion_z']} m")
+        # The gust is met (before the bow wave matters): an updraft of several m/s at the drogue and
+        # at the probe, well above the turbulence (sigma_w 0.7 m/s).
+        far = [i for i, d in enumerate(column("distance")) if d > 5.0]
+        updraft = [rows[i][col["drogue_wake_z"]] - rows[i][col["drogue_wind_z"]] for i in far]
+        check(max(updraft) > 5.0, f"the gust's updraft at the drogue ({max(updraft):.2f} m/s > 5)")
+        probe_z = sorted(rows[i][col["probe_wind_z"]] for i in far)
+        check(probe_z[len(probe_z) // 2] - probe_z[0] > 5.0, "the gust's updraft at the probe")
+        check(s["drogue_peak_updraft_time"] < s["contact_time"], "the gust comes before contact")
+        # The delta wrench of the inhomogeneous flow: nonzero in every step (the receiver is in the wake).
+        delta_f = [math.hypot(r[col["delta_fx"]], r[col["delta_fy"]], r[col["delta_fz"]]) for r in rows]
+        delta_m = [math.hypot(r[col["delta_mx"]], r[col["delta_my"]], r[col["delta_mz"]]) for r in rows]
+        check(min(delta_f) > 20.0, f"delta force > 20 N in every step (min {min(delta_f):.1f} N)")
+        check(min(delta_m) > 200.0, f"delta moment > 200 N m in every step (min {min(delta_m):.1f} N m)")
+        check(abs(max(delta_f) - s["max_delta_force"]) < 1e-3 * s["max_delta_force"], "max_delta_force")
+        check(s["max_abs_delta_moment_x"] > 1000.0, "a delta rolling moment of over 1 kN m")
+        # Consistency of the motion the world is given: the drogue's velocity is the secant slope of its
+        # positions; the world's closure velocity is the derivative of its relative position (O(dt):
+        # the attitude rates are differenced one step back; the first step is the command's onset).
+        dt = s["dt"]
+        secant = max(abs((b[col["drogue_" + k]] - a[col["drogue_" + k]]) / dt - a[col["drogue_v" + k]])
+                     for a, b in zip(rows, rows[1:]) for k in "xyz")
+        check(secant < 1e-4, f"drogue velocity = secant of its positions (worst {secant:.2g} m/s)")
+        closure = max(abs((b[col["rel_" + k]] - a[col["rel_" + k]]) / dt
+                          - 0.5 * (a[col["closure_" + k]] + b[col["closure_" + k]]))
+                      for a, b in zip(rows[1:], rows[2:]) for k in "xyz")
+        check(closure < 0.1, f"closure velocity = d(rel)/dt (worst {closure:.3f} m/s)")
+        # Progress: one line per simulated second.
+        lines = [l for l in done.stdout.splitlines() if l[:7].strip().replace(".", "", 1).isdigit()]
+        check(len(lines) >= int(s["contact_time"]), f"{len(lines)} progress lines for {s['contact_time']} s")
+        # circulation.csv: three snapshots of every strip, left tip to right tip, the wing lifting.
+        with (out / "circulation.csv").open(newline="") as f:
+            snaps = list(csv.DictReader(f))
+        labels = sorted({r["snapshot"] for r in snaps})
+        check(labels == ["contact", "peak_rolling_moment", "start"], f"snapshots {labels}")
+        for label in labels:
+            strips = [r for r in snaps if r["snapshot"] == label]
+            y = [float(r["station_y"]) for r in strips]
+            check(len(strips) == s["wing_strips"], f"{label}: {len(strips)} strips")
+            check(all(a < b for a, b in zip(y, y[1:])) and y[0] < -4 and y[-1] > 4, f"{label}: stations left to right")
+            check(all(math.isfinite(float(r["circulation"])) and float(r["circulation"]) > 0 for r in strips),
+                  f"{label}: positive circulation")
+        # scenario.txt reads back as a scenario.
+        again = run(sim, "--scenario", str(out / "scenario.txt"), "--print-scenario")
+        check(again.returncode == 0 and read_key_values(again.stdout) == read_key_values((out / "scenario.txt").read_text()),
+              "scenario.txt reads back")
+        # The plots.
+        plotted = subprocess.run(["/usr/bin/python3", plot, str(out)], capture_output=True, text=True, timeout=100)
+        check(plotted.returncode == 0, f"plot script exit {plotted.returncode}: {plotted.stderr.strip()}")
+        for name in ("relative_position", "trajectory", "winds", "drogue", "delta_wrench", "circulation", "frame_trees"):
+            png = out / f"{name}.png"
+            ok = png.is_file() and png.stat().st_size > 10000 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+            check(ok, f"{png.name}: a PNG of over 10 kB")
+
+
+def check_command_line(sim: str, scenario: str) -> None:
+    """Errors, precedence of options over the scenario file, the scenario file's defaults."""
+    with tempfile.TemporaryDirectory(prefix="refueling_sim_") as tmp:
+        tmp_path = Path(tmp)
+        for args, says in ((["--bogus", "1"], "unknown parameter 'bogus'"),
+                           (["--dt", "abc"], "not a finite number"),
+                           (["--dt", "0"], "outside"),
+                           (["--dt", "nan"], "not a finite number"),
+                           (["--duration"], "needs a value"),
+                           (["stray"], "unexpected argument"),
+                           (["--scenario", str(tmp_path / "missing.scenario")], "cannot be read")):
+            done = run(sim, *args)
+            check(done.returncode == 2 and says in done.stderr, f"{args}: exit 2 with '{says}' ({done.returncode}: {done.stderr.strip()})")
+        bad = tmp_path / "bad.scenario"
+        bad.write_text("# a comment\nduration = 5\nno_such_key = 1\n")
+        done = run(sim, "--scenario", str(bad))
+        check(done.returncode == 2 and f"{bad}:3:" in done.stderr and "no_such_key" in done.stderr,
+              f"unknown key in a scenario file: FILE:LINE ({done.stderr.strip()})")
+        bad.write_text("duration 5\n")
+        done = run(sim, "--scenario", str(bad))
+        check(done.returncode == 2 and f"{bad}:1:" in done.stderr, "a line without '=' in a scenario file")
+        # --help lists every key; the scenario file holds the defaults.
+        helped = run(sim, "--help")
+        defaults = read_key_values(run(sim, "--print-scenario").stdout)
+        check(helped.returncode == 0 and all(key in helped.stdout for key in defaults), "--help lists every key")
+        check(read_key_values(Path(scenario).read_text()) == defaults,
+              f"{scenario} holds the defaults (refresh: refueling_sim --print-scenario)")
+        # Options override the scenario file, whatever their order.
+        good = tmp_path / "short.scenario"
+        good.write_text("duration = 1.0   # s\ncontact_tolerance = 0.01\n")
+        out = tmp_path / "short"
+        done = run(sim, "--duration", "0.5", "--scenario", str(good), "--output", str(out), "--progress", "0")
+        used = read_key_values((out / "scenario.txt").read_text()) if done.returncode == 0 else {}
+        check(done.returncode == 0 and used.get("duration") == "0.5" and used.get("contact_tolerance") == "0.01",
+              f"options override the scenario file ({done.returncode}, {used.get('duration')})")
+        check(done.stdout == "", "progress 0: nothing on stdout")
+        summary = read_key_values((out / "summary.txt").read_text()) if done.returncode == 0 else {}
+        check(summary.get("steps") == "51" and summary.get("contact_reached") == "0", "0.5 s at 0.01 s: 51 steps, no contact")
+
+
+def check_heap(sim: str, counter: str) -> None:
+    """The same number of heap calls for runs of 101 and 2001 steps: none per step."""
+    counts = {}
+    with tempfile.TemporaryDirectory(prefix="refueling_sim_") as tmp:
+        for duration in ("1", "20"):
+            done = subprocess.run([sim, "--output", str(Path(tmp) / duration), "--duration", duration,
+                                   "--contact_tolerance", "0.001", "--progress", "0"],
+                                  capture_output=True, text=True, timeout=100, env={"LD_PRELOAD": counter})
+            found = read_key_values(done.stderr).get("heap_calls")
+            check(done.returncode == 0 and found is not None, f"{duration} s: exit {done.returncode}, {done.stderr.strip()}")
+            steps = read_key_values((Path(tmp) / duration / "summary.txt").read_text()).get("steps")
+            counts[steps] = found
+    check(list(counts) == ["101", "2001"], f"steps {list(counts)}")
+    check(all(v is not None and int(v) > 0 for v in counts.values()), f"the counter counts: {counts}")
+    check(len(set(counts.values())) == 1, f"heap calls independent of the number of steps: {counts}")
+
+
+def main(argv: list[str]) -> int:
+    """The command line (module docstring); 0 when every check passed."""
+    if len(argv) != 3 or argv[0] not in ("run", "command-line", "heap"):
+        print(__doc__, file=sys.stderr)
+        return 2
+    if argv[0] == "run":
+        check_default_run(argv[1], argv[2])
+    elif argv[0] == "command-line":
+        check_command_line(argv[1], argv[2])
+    else:
+        check_heap(argv[1], argv[2])
+    print(f"{len(failures)} failure(s)" if failures else "all checks passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
