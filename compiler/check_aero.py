@@ -15,9 +15,9 @@ from .diagnostics import Note, Sink
 
 # Below this fraction of its length, a span segment has no extent across x (it lies along the chord).
 _ALONG_X = 1e-6
-# 'wake aligned' refactorizes each step: Eigen's LU of an n x n matrix needs no heap up to about 380
-# strips (tests/aero/test_no_allocation.cpp); the limit keeps a margin.
-MAX_ALIGNED_STRIPS = 360
+# 'wake aligned' and 'shape input' refactorize each step: Eigen's LU of an n x n matrix needs no heap
+# up to about 380 strips (tests/aero/test_no_allocation.cpp); the limit keeps a margin.
+MAX_REBUILT_STRIPS = 360
 # A normal whose z component is below this is vertical (a fin): either listing order is allowed.
 _VERTICAL = math.sin(math.radians(1.0))
 
@@ -28,9 +28,10 @@ def aero(world: model.Model, element: model.Aero, sink: Sink) -> None:
         sink.error("E340", f"aero element '{element.name}' has no surface", element.span,
                    Note(f"declare 'surface NAME : {element.name}' with its sections"))
     strips = sum(s.stations for s in surfaces)
-    if element.wake == "aligned" and strips > MAX_ALIGNED_STRIPS:
-        sink.error("E341", f"aero element '{element.name}' has {strips} strips; with 'wake aligned' it may have at most {MAX_ALIGNED_STRIPS}",
-                   element.span, Note(f"the aligned wake refactorizes the influence matrix in every step, which stays off the heap up to {MAX_ALIGNED_STRIPS} strips; use fewer stations or 'wake fixed'"))
+    rebuilt = "'wake aligned'" if element.wake == "aligned" else next((f"'shape input' (surface '{s.name}')" for s in surfaces if s.shape_input), None)
+    if rebuilt and strips > MAX_REBUILT_STRIPS:
+        sink.error("E341", f"aero element '{element.name}' has {strips} strips; with {rebuilt} it may have at most {MAX_REBUILT_STRIPS}",
+                   element.span, Note(f"the influence matrix is then refactorized in every step, which stays off the heap up to {MAX_REBUILT_STRIPS} strips; use fewer stations"))
 
 
 def surface(surface: model.Surface, sink: Sink) -> None:

@@ -204,6 +204,7 @@ class Surface:
     spacing: str  # cosine | uniform
     index: int
     geometry: str | None = None  # the sections file as written, if the sections come from one
+    shape_input: bool = False  # 'shape input': the sections are per-step inputs (the declared ones by default)
 
 
 @dataclass(frozen=True)

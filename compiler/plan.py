@@ -498,7 +498,7 @@ class _Planner:
                 checks.append(Check(f"worldc::{check}(inputs.{column}, {cpp.string(wind.name)}, {cpp.string(field)}, status)"))
         self.aero_bindings = {a.name: self._aero_binding(a) for a in self.world.aeros}
         queries = [self._query(q) for q in self.world.queries]
-        aeros = [self._aero_step(a, groups, columns, checks) for a in self.world.aeros]
+        aeros = [self._aero_step(a, groups, defaults, columns, checks) for a in self.world.aeros]
         includes = ["worldc/geodesy.hpp", "worldc/make.hpp", "worldc/motion.hpp", "worldc/status.hpp", "worldc/transform.hpp",
                     "worldc/transport_rate.hpp", "worldc/typed.hpp", "worldc/version.hpp"]
         includes += sorted({w.header for w in winds})
@@ -753,12 +753,17 @@ class _Planner:
         name = element.name
         return plan_aero.bind(element, self.world.surfaces_of(name), self._name(f"aero_{name}"), self._name(f"aero_wind_{name}"))
 
-    def _aero_step(self, element: model.Aero, groups, columns, checks) -> plan_aero.AeroBinding:
-        """Each step of an aero element's lifting line: the wind of every field at each control point and
-        the element's twist relative to the Earth frame, then the solves in the full and the mean flow."""
+    def _aero_step(self, element: model.Aero, groups, defaults, columns, checks) -> plan_aero.AeroBinding:
+        """Each step of an aero element's lifting line: the new sections of its deforming surfaces, the
+        wind of every field at each control point and the element's twist relative to the Earth frame,
+        then the solves in the full and the mean flow."""
         name = element.name
         binding = self.aero_bindings[name]
-        lines = [f"for (std::size_t i = 0; i < {binding.strips}; ++i) {{"]
+        lines = []
+        for index, surface in enumerate(self.world.surfaces_of(name)):
+            if surface.shape_input:
+                lines += self._surface_shape(surface, index, binding, groups, defaults, columns, checks)
+        lines += [f"for (std::size_t i = 0; i < {binding.strips}; ++i) {{"]
         if self.world.winds:
             lines += [f"    const worldc::Vec3& p = {binding.member}.strip(i).control_point;", "    worldc::Vec3 w = worldc::Vec3::Zero();"]
         for wind in self.world.winds:
@@ -783,6 +788,29 @@ class _Planner:
             value = cpp.double(density.values[0])
         lines.append(f"{binding.member}.step({binding.winds_member}, {motion}, {value});")
         return dataclasses.replace(binding, per_step=tuple(lines))
+
+    def _surface_shape(self, surface: model.Surface, index: int, binding, groups, defaults, columns, checks) -> list[str]:
+        """`shape input`: one input per section (the declared section by default), checked, and the
+        lifting line reshaped to them before the step's winds are evaluated at its control points."""
+        name = surface.name
+        fields, sections = [], []
+        for k, section in enumerate(surface.sections, start=1):
+            field = f"section_{k}"
+            fields.append(Field("worldc::aero::Section", field, f"section {k}: quarter-chord point [m], chord [m], twist [rad]"))
+            values = ", ".join(cpp.double(v) for v in (*section.point, section.chord, section.twist))
+            defaults.append(Assignment(f"{name}.{field}", f"worldc::aero::section({values})"))
+            source = f"inputs.{name}.{field}"
+            for component, unit, expr in (("x", "m", "quarter_chord.x"), ("y", "m", "quarter_chord.y"), ("z", "m", "quarter_chord.z"),
+                                          ("chord", "m", "chord"), ("twist", "rad", "twist")):
+                what = "chord" if component == "chord" else "twist (leading edge up)" if component == "twist" else f"{component} of the quarter-chord point"
+                columns.append(Column(f"{name}.{field}.{component}", unit, f"{what} of section {k} (surface '{name}')", f"{source}.{expr}"))
+                check = "check_positive" if component == "chord" else "check_finite"
+                checks.append(Check(f"worldc::{check}({source}.{expr}, {cpp.string(name)}, {cpp.string(field + '.' + component)}, status)"))
+            sections.append(source)
+        groups.append(InputGroup(name, tuple(fields)))
+        return [f"// surface '{name}': its sections this step",
+                f"const worldc::aero::Section shape_{name}[] = {{{', '.join(sections)}}};",
+                f"{binding.member}.reshape({index}, shape_{name});"]
 
     def _aero_query(self, query: model.Query) -> QueryPlan:
         """Results of the last step's lifting-line solve: the wrenches and the mean wind of an element,

@@ -15,7 +15,7 @@ from . import model, sections, syntax
 from .diagnostics import Note, suggest
 
 AERO_PROPERTIES = ("position", "orientation", "density", "wake")
-SURFACE_PROPERTIES = ("section", "geometry", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing")
+SURFACE_PROPERTIES = ("section", "geometry", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing", "shape")
 WAKES = ("fixed", "aligned")
 SPACINGS = ("cosine", "uniform")
 REFERENCES = ("quarter_chord", "leading_edge")
@@ -92,7 +92,12 @@ def surface(resolver, decl: syntax.Declaration, index: int, aeros: dict[str, syn
     if "spacing" in props:
         word = _choice(resolver, props["spacing"], SPACINGS, "'spacing' is cosine (clustered toward the tips) or uniform")
         spacing = word.text if word else None
-    if found is None or lift_slope is None or zero_lift is None or stations is None or spacing is None:
+    shape_input = False
+    if "shape" in props:
+        word = _choice(resolver, props["shape"], ("input",), "'shape input' makes the sections per-step inputs (deforming geometry); the declared sections are their default")
+        shape_input = word is not None
+        ok = ok and word is not None
+    if not ok or found is None or lift_slope is None or zero_lift is None or stations is None or spacing is None:
         return None
     if lift_slope <= 0:
         sink.error("E310", "'lift_slope' must be positive", props["lift_slope"].args[0].span)
@@ -102,7 +107,7 @@ def surface(resolver, decl: syntax.Declaration, index: int, aeros: dict[str, syn
         found = [dataclasses.replace(s, point=(s.point[0] - 0.25 * s.chord, s.point[1], s.point[2])) for s in found]
     geometry = props["geometry"].args[0].text if "geometry" in props else None
     return model.Surface(name, decl.name.span, parent.text, parent.span, tuple(found), lift_slope, zero_lift,
-                         stations, stations_span, spacing, index, geometry)
+                         stations, stations_span, spacing, index, geometry, shape_input)
 
 
 def _properties(resolver, decl: syntax.Declaration, allowed, what: str) -> tuple[dict, bool]:

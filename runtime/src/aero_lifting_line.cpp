@@ -61,6 +61,8 @@ void Loads::resize(std::size_t n) {
 LiftingLine::LiftingLine(const SurfaceSpec* surfaces, std::size_t surface_count,
                          Influence influence)
     : strips_(),
+      surfaces_(surfaces, surfaces + surface_count),
+      offsets_(surface_count, 0),
       influence_(influence),
       trailing_(-Vec3::UnitX()),
       area_(0.0),
@@ -81,8 +83,10 @@ LiftingLine::LiftingLine(const SurfaceSpec* surfaces, std::size_t surface_count,
   strips_.assign(n, blank);
   std::size_t offset = 0;
   for (std::size_t k = 0; k < surface_count; ++k) {
+    offsets_[k] = offset;
     if (surfaces[k].stations > 0) make_strips(surfaces[k], &strips_[offset]);
     offset += surfaces[k].stations;
+    surfaces_[k].sections = 0;  // the caller's array need not outlive the constructor
   }
   for (std::size_t i = 0; i < n; ++i) area_ += strips_[i].area;
 
@@ -123,6 +127,15 @@ void LiftingLine::realign(const Vec3& trailing_direction) {
     trailing_ = trailing_direction / length;
   else
     trailing_ = -Vec3::UnitX();
+  build_influence();
+}
+
+void LiftingLine::reshape(std::size_t k, const Section* sections) {
+  SurfaceSpec spec = surfaces_[k];
+  spec.sections = sections;
+  if (spec.stations > 0) make_strips(spec, &strips_[offsets_[k]]);
+  area_ = 0.0;
+  for (std::size_t i = 0; i < strips_.size(); ++i) area_ += strips_[i].area;
   build_influence();
 }
 

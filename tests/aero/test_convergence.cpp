@@ -37,10 +37,10 @@ using worldc::aero::fixed_wake;
 using worldc::aero::LiftingLine;
 using worldc::aero::SurfaceSpec;
 
-const double kSpan = 10.0;
-const double kSpeed = 50.0;
-const double kDensity = 1.225;
-const double kAlpha = 5.0 * kDeg;
+using aero_test::kAlpha;
+using aero_test::kDensity;
+using aero_test::kSpan;
+using aero_test::kSpeed;
 
 enum Kind {
   elliptic_rolling,

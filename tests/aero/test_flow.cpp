@@ -35,10 +35,10 @@ using worldc::aero::Loads;
 using worldc::aero::Section;
 using worldc::aero::SurfaceSpec;
 
-const double kSpan = 10.0;
-const double kSpeed = 50.0;
-const double kDensity = 1.225;
-const double kAlpha = 5.0 * kDeg;
+using aero_test::kAlpha;
+using aero_test::kDensity;
+using aero_test::kSpan;
+using aero_test::kSpeed;
 
 // The wing moving at V (cos alpha, 0, sin alpha) relative to the Earth: the air meets it at
 // freestream(V, alpha) in calm air.
@@ -303,3 +303,38 @@ TEST(TwoSurfaces, WingAndTailBuildAndSolve) {
 }
 
 }  // namespace
+
+// Deforming geometry: reshaping a surface to new sections gives the line that was built with them
+// (strips, influence matrix and loads), and reshaping back restores the first one.
+TEST(Reshape, EqualsALineBuiltWithTheNewSections) {
+  const Section tail[] = {{{-5.0, -1.75, -0.6}, 0.9, 0.0}, {{-5.0, 1.75, -0.6}, 0.9, 0.0}};
+  const Section bent[] = {{{-5.2, -1.9, -1.1}, 0.8, 2.0 * kDeg}, {{-4.9, 1.7, -0.4}, 1.0, -1.0 * kDeg}};
+  const Wing wing = rectangular_wing(kSpan, 6.0);
+  SurfaceSpec first[2] = {wing.spec(default_stations, 2.0 * kPi), {tail, 2, 20, worldc::aero::cosine, 5.5, 0.0}};
+  SurfaceSpec second[2] = {first[0], {bent, 2, 20, worldc::aero::cosine, 5.5, 0.0}};
+  for (int influence = 0; influence < 2; ++influence) {
+    const worldc::aero::Influence wake = influence == 0 ? fixed_wake : aligned_wake;
+    LiftingLine reshaped(first, 2, wake);
+    const LiftingLine built(second, 2, wake);
+    reshaped.reshape(1, bent);
+    std::vector<Vec3> wind(reshaped.size());
+    for (std::size_t i = 0; i < reshaped.size(); ++i) {
+      const Vec3& p = built.strip(i).control_point;
+      ASSERT_LT((reshaped.strip(i).control_point - p).norm(), 1e-15) << i;
+      wind[i] = Vec3(0.1 * p.x(), 0.2 * std::sin(p.y()), 0.5 * std::cos(p.y()));
+    }
+    LiftingLine copy = built;
+    reshaped.step(wind.data(), forward(), kDensity);
+    copy.step(wind.data(), forward(), kDensity);
+    EXPECT_LT((reshaped.full().circulation - copy.full().circulation).norm(), 1e-12 * copy.full().circulation.norm());
+    EXPECT_LT((reshaped.delta().moment - copy.delta().moment).norm(), 1e-12 * lift_of(copy.full().wrench) * kSpan);
+    EXPECT_DOUBLE_EQ(reshaped.reference_area(), built.reference_area());
+    // And the loads did change: the tail's sections moved and twisted.
+    LiftingLine original(first, 2, wake);
+    original.step(wind.data(), forward(), kDensity);
+    EXPECT_GT((original.full().circulation - copy.full().circulation).norm(), 1e-3 * copy.full().circulation.norm());
+    reshaped.reshape(1, tail);
+    reshaped.step(wind.data(), forward(), kDensity);
+    EXPECT_LT((reshaped.full().circulation - original.full().circulation).norm(), 1e-12 * original.full().circulation.norm());
+  }
+}

@@ -1,4 +1,4 @@
-// No heap allocation in LiftingLine::solve, step (both influences) and realign, with one to three
+// No heap allocation in LiftingLine::solve, step (both influences), realign and reshape, with one to three
 // surfaces (up to 120 strips).  tests/support/counting_new counts both operator new (the runtime's
 // std::vector, and anything else in C++) and malloc & co., which Eigen's dynamic matrices and their
 // temporaries use (not under a sanitizer, whose runtime owns malloc: there only operator new).
@@ -98,6 +98,10 @@ void expect_no_heap(std::size_t surface_count, Influence influence) {
     line.realign(direction);
     sink += line.trailing_direction().x();
   });
+  const Calls reshape = count([&] {
+    line.reshape(0, &wing.sections[0]);
+    sink += line.strip(0).control_point.y();
+  });
   escape(&sink);
   EXPECT_TRUE(std::isfinite(sink));
   EXPECT_EQ(solve.news, 0u);
@@ -106,6 +110,8 @@ void expect_no_heap(std::size_t surface_count, Influence influence) {
   EXPECT_EQ(solve.mallocs, 0u);
   EXPECT_EQ(step.mallocs, 0u);
   EXPECT_EQ(realign.mallocs, 0u);
+  EXPECT_EQ(reshape.news, 0u);
+  EXPECT_EQ(reshape.mallocs, 0u);
 }
 
 TEST(AeroNoAllocation, OneSurfaceFixedWake) { expect_no_heap(1, fixed_wake); }

@@ -35,10 +35,10 @@ using worldc::aero::LiftingLine;
 using worldc::aero::Loads;
 using worldc::aero::SurfaceSpec;
 
-const double kSpan = 10.0;      // [m]
-const double kSpeed = 50.0;     // [m/s]
-const double kDensity = 1.225;  // [kg/m^3]
-const double kAlpha = 5.0 * kDeg;
+using aero_test::kAlpha;
+using aero_test::kDensity;
+using aero_test::kSpan;
+using aero_test::kSpeed;
 
 struct Case {
   double aspect, lift_slope;

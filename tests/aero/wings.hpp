@@ -20,6 +20,12 @@ using worldc::aero::SurfaceSpec;
 const double kPi = 3.14159265358979323846;
 const double kDeg = kPi / 180.0;
 
+// The flight condition of the tests: a 10 m span at 50 m/s, sea-level density, alpha = 5 deg.
+const double kSpan = 10.0;      // [m]
+const double kSpeed = 50.0;     // [m/s]
+const double kDensity = 1.225;  // [kg/m^3]
+const double kAlpha = 5.0 * kDeg;
+
 // Sections in the data of one surface, and its reference geometry.
 struct Wing {
   std::vector<Section> sections;

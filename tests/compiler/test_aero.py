@@ -85,6 +85,14 @@ surface RectWing2N : Rect2N
     lift_slope 5.7 per_rad
     stations   80
 
+aero Flex : Wing                           # declared smaller; its inputs give it the rectangle's sections
+    density 1.225 kg/m^3
+surface FlexWing : Flex
+    section    (0, -3, 0) m  chord 0.8 m
+    section    (0,  3, 0) m  chord 0.8 m
+    lift_slope 5.7 per_rad
+    shape      input
+
 query elliptic       = aero_wrench of Elliptic in Wing
 query elliptic_2n    = aero_wrench of Elliptic2N in Wing
 query elliptic_delta = delta_wrench of Elliptic in Wing
@@ -95,6 +103,8 @@ query rect_delta     = delta_wrench of Rect in Wing
 query rect_mean_wind = mean_wind of Rect in Wing
 query rect_alpha     = angle_of_attack of RectWing
 query rect_gamma     = circulation of RectWing
+query flex           = aero_wrench of Flex in Wing
+query flex_delta     = delta_wrench of Flex in Wing
 """
 
 
@@ -139,13 +149,15 @@ def results(tmp_path_factory):
     (folder / "elliptic.sections").write_text(_sections())
     header = ["t", "Wing.position.x", "Wing.position.y", "Wing.position.z", "Wing.velocity.x", "Wing.velocity.y", "Wing.velocity.z",
               "Wing.angular_velocity.x", "Wing.angular_velocity.y", "Wing.angular_velocity.z", "WakeAxes.position.x", "WakeAxes.position.y",
-              "WakeAxes.position.z", "Uniform.velocity.x", "Uniform.velocity.y", "Uniform.velocity.z", "Pair.circulation", "Rect2N.density"]
+              "WakeAxes.position.z", "Uniform.velocity.x", "Uniform.velocity.y", "Uniform.velocity.z", "Pair.circulation", "Rect2N.density",
+              *(f"FlexWing.section_{k}.{c}" for k in (1, 2) for c in ("x", "y", "z", "chord", "twist"))]
     with open(folder / "in.csv", "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(header)
         for k, (_, wind, circulation, wake, roll_rate) in enumerate(CASES):
             # The wing moves forward and down (w = V sin alpha): the air meets it at +alpha.
-            writer.writerow([k, 0, 0, 0, SPEED * math.cos(ALPHA), 0, SPEED * math.sin(ALPHA), roll_rate, 0, 0, *wake, *wind, circulation, RHO])
+            writer.writerow([k, 0, 0, 0, SPEED * math.cos(ALPHA), 0, SPEED * math.sin(ALPHA), roll_rate, 0, 0, *wake, *wind, circulation, RHO,
+                             0, -4, 0, 1, 0, 0, 4, 0, 1, 0])
     env = {"XDG_CACHE_HOME": str(folder / "cache")}
     done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=env)
     assert done.returncode == 0, done.stderr
@@ -294,3 +306,16 @@ def test_spanwise_columns_are_described():
     assert "output  rect_gamma.40  m^2/s  rect_gamma: circulation of strip 40 of 40" in out
     assert "output  rect_gamma.41" not in out
     assert "output  rect_delta.moment.x  N.m" in out
+
+
+def test_shape_input_reshapes_the_surface_each_step(results):
+    """'shape input': Flex is declared 6 m wide with 0.8 m chords, and its inputs give it the rectangle's
+    sections in every row; its loads are then Rect's, in clean air, in the wake and rolling (the winds
+    are evaluated at the reshaped control points)."""
+    for case, row in results.items():
+        for part in ("force", "moment"):
+            for kind in ("", "_delta"):
+                got = np.array([row[f"flex{kind}.{part}.{c}"] for c in "xyz"])
+                want = np.array([row[f"rect{kind}.{part}.{c}"] for c in "xyz"])
+                scale = abs(row["rect.force.z"]) * (RECT_SPAN if part == "moment" else 1.0)
+                assert np.abs(got - want).max() <= 1e-9 * scale, (case, kind, part, got, want)

@@ -189,6 +189,17 @@ public:
   void realign(const Vec3& trailing_direction);
 
   /**
+   * Deforming geometry: replaces the sections of surface k (k < the
+   * surface count of the constructor) by sections[0 .. m-1], m its section
+   * count at construction, re-discretizes its strips (same stations,
+   * spacing, lift slope and zero-lift angle), then rebuilds W and M for the
+   * current trailing direction and refactorizes.  No heap up to about 380
+   * strips (as realign).  Sections that fail is_valid give NaN strips and
+   * loads.
+   **********************************************************************/
+  void reshape(std::size_t k, const Section* sections);
+
+  /**
    * Solves one flow: air_velocity[i] = v_i at control point i [m/s, A axes]
    * (i < n), density rho [kg/m^3]; writes out (resized first: no heap if out
    * already has n strips, e.g. a Loads a previous solve of this line filled).
@@ -216,6 +227,8 @@ private:
   void build_influence();
 
   std::vector<Strip> strips_;
+  std::vector<SurfaceSpec> surfaces_;  ///< as constructed; their section pointers are not kept
+  std::vector<std::size_t> offsets_;   ///< index of the first strip of each surface
   Influence influence_;
   Vec3 trailing_;
   double area_;

@@ -107,6 +107,18 @@ struct Section {
   double twist;             ///< [rad], positive leading edge up (adds to the angle of attack)
 };
 
+/// A Section from its quarter-chord point [m], chord [m] and twist [rad]
+/// (C++98 cannot assign a braced list).
+inline Section section(double x, double y, double z, double chord, double twist) {
+  Section s;
+  s.quarter_chord.x = x;
+  s.quarter_chord.y = y;
+  s.quarter_chord.z = z;
+  s.chord = chord;
+  s.twist = twist;
+  return s;
+}
+
 /// A lifting surface: its sections, its discretization and its linear
 /// section lift curve Cl = lift_slope (alpha - zero_lift_angle).  POD.
 struct SurfaceSpec {
