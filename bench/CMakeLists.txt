@@ -47,3 +47,13 @@ target_include_directories(refueling_bench_lto SYSTEM PRIVATE ${EIGEN3_INCLUDE_D
 target_compile_options(refueling_bench_lto PRIVATE -flto=auto)
 target_link_options(refueling_bench_lto PRIVATE -flto=auto)
 bench_executable(refueling_bench_lto)
+
+# Wind queries against the number of fields, and lifting-line steps against the number of stations.
+set(wind_worlds)
+foreach(n 1 2 4 8)
+  worldc_add_world(bench_wind_fields_${n} WORLD ${CMAKE_CURRENT_SOURCE_DIR}/worlds/wind_fields_${n}.world)
+  list(APPEND wind_worlds bench_wind_fields_${n})
+endforeach()
+add_executable(wind_aero_bench wind_aero_bench.cpp alloc_count.cpp)
+target_link_libraries(wind_aero_bench PRIVATE ${wind_worlds})
+bench_executable(wind_aero_bench)

@@ -39,7 +39,7 @@ RUNTIME_INCLUDE = ROOT / "runtime" / "include"
 EIGEN_INCLUDE = Path("/usr/include/eigen3")
 CXX = os.environ.get("CXX", "g++")
 SEED = 1
-GENERATED_FLAGS = ["-std=c++98", "-O2"]
+GENERATED_FLAGS = ["-std=c++98", "-O2"]  # as a user's g++ -O2; the runtime and the driver get the same
 
 
 def group_usage(pgid: int) -> tuple[float, float]:
@@ -152,30 +152,37 @@ def stage_times(world: Path, small: Path, gc_mode: str) -> dict | None:
     return times
 
 
+def _bodies(text: str, pattern: str) -> list[str]:
+    """The bodies of the functions whose definition line matches `pattern` (a function body ends at the
+    first '}' in column 0)."""
+    return re.findall(r"\n" + pattern + r"\n\{\n(.*?)\n\}\n", text, re.S)
+
+
+COMPOSITION = re.compile(r"worldc::(compose_rotations|compose_positions|rotate|rotate_back|relative_rotation|relative_position)\("
+                         r"|^\s*p_\w+ = -?p_\w+( [+-] p_\w+)?;")
+
+
 def code_stats(cpp: Path, hpp: Path) -> dict:
-    """Sizes and a count of the per-step work in the generated code."""
+    """Sizes and a count of the per-step work in the generated code (View::step and its parts)."""
     text = cpp.read_text()
-    step = re.search(r"\nvoid View::step\(const Inputs& inputs\)\n\{\n(.*?)\n\}\n", text, re.S)
-    body = step.group(1) if step else ""
-    compositions = sum(1 for line in body.splitlines() if re.search(r" \* |worldc::relative\(|\.inverse\(\)", line))
-    ctor = re.search(r"\nView::View\(\)\n\{\n(.*?)\n\}\n", text, re.S)
-    # Constant members whose value is a product or relative pose: how many repeat an earlier one's value.
-    values = [line.split(" = ", 1)[1] for line in (ctor.group(1) if ctor else "").splitlines() if " = " in line]
-    folded = [v for v in values if " * " in v or "relative(" in v or ".inverse()" in v]
-    literals = re.findall(r"worldc::Transform\((?:[^()]|\([^()]*(?:\([^()]*\))*[^()]*\))*\)", ctor.group(1) if ctor else "")
+    header = hpp.read_text()
+    step = "\n".join(_bodies(text, r"void View::step(?:_\d+_)?\(const Inputs& inputs\)"))
+    statements = [line for line in step.splitlines() if line.strip().endswith(";") and not re.match(r"\s*step_\d+_\(", line)]
+    constructor = "\n".join(_bodies(text, r"View::View\(\)(?:\n    : [^\n]*)?") + _bodies(text, r"void View::construct_\d+_\(\)"))
+    # Constant statements whose computation (the statement without the member it writes) repeats an earlier one's.
+    computed = [re.sub(r"\b\w+_\)?;$", "", line.strip()) for line in constructor.splitlines() if line.strip().endswith(";")]
+    computed = [re.sub(r"^\w+_ = ", "", c) for c in computed]
     return {
         "cpp_bytes": cpp.stat().st_size,
         "hpp_bytes": hpp.stat().st_size,
         "cpp_lines": text.count("\n"),
-        "hpp_lines": hpp.read_text().count("\n"),
-        "transform_members": hpp.read_text().count("worldc::Transform "),
-        "step_statements": sum(1 for line in body.splitlines() if line.strip().endswith(";")),
-        "step_compositions": compositions,
-        "constant_members": len(values),
-        "constant_products": len(folded),
-        "constant_products_repeated": len(folded) - len(set(folded)),
-        "edge_literals": len(literals),
-        "edge_literals_distinct": len(set(literals)),
+        "hpp_lines": header.count("\n"),
+        "pose_members": len(re.findall(r"^    worldc::(?:Mat3|Vec3) \w+_;", header, re.M)),
+        "functions_split": len(re.findall(r"^void (?:View::(?:step|construct)|World::check)_\d+_\(", text, re.M)),
+        "step_statements": len(statements),
+        "step_compositions": sum(1 for line in statements if COMPOSITION.search(line)),
+        "constant_statements": len(computed),
+        "constant_statements_repeated": len(computed) - len(set(computed)),
     }
 
 

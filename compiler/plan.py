@@ -10,6 +10,12 @@ The pose of X relative to an ancestor L, T(L, X), is built as
 where Y is the deepest frame on the path whose own edge moves and C(Y, X) is the constant product of the
 fixed edges below it. Every T(L, X) and C(Y, X) is memoized, so a sub-path shared by several queries
 becomes one member computed once.
+
+A pose is planned as its two parts, the rotation R and the position p, each a member of its own or
+absent (the identity, zero): a pure translation shares the axes of its parent, so its R is its parent's
+member and costs nothing; a pure rotation shares its parent's origin likewise. A part is computed only
+if a query, twist, wind or aero element reads it (reading `_Part.expr` adds its member and statement,
+after those of the parts it reads), and relative rotations between the same two axes are computed once.
 """
 
 from __future__ import annotations
@@ -17,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import heapq
 from dataclasses import dataclass
+from typing import Callable
 
 from . import cpp, model, plan_aero, plan_wind
 from .model import ROOT
@@ -45,6 +52,18 @@ MAKE = {
 }
 UNIT_OF_KIND = {"length": "m", "angle": "rad", "dimensionless": "1", "velocity": "m/s", "angular_velocity": "rad/s"}
 _ZERO = "worldc::Vec3::Zero()"
+# A function body longer than this many lines is split into private member functions of at most about
+# as many, called in order: g++ -O2 takes time super-linear in the size of one function (points-to
+# analysis, IPA), linear in the number of bounded ones. Small worlds' bodies stay whole.
+BODY_LIMIT = 250
+# g++ parses a class in time quadratic in its number of members (each declaration scans the earlier
+# ones), and its devirtualization analysis walks every member of the class of `this` at every call
+# with a pointer argument (g++ 12, contains_polymorphic_type_p), but skips base classes: a section of
+# the View with more members than this keeps them in base classes of this many members each.
+BLOCK_MEMBERS = 1000
+_ONE = "worldc::Mat3::Identity()"
+MAT3 = "worldc::Mat3"
+VEC3 = "worldc::Vec3"
 
 
 @dataclass(frozen=True)
@@ -92,10 +111,35 @@ class Member:
 
 
 @dataclass(frozen=True)
+class MemberBlock:
+    """A base class of the View that holds BLOCK_MEMBERS members of a large section (the View's functions
+    name them as its own)."""
+
+    type: str
+    members: tuple[Member, ...]
+
+
+def _blocks(members: list[Member], section: str) -> tuple[MemberBlock, ...]:
+    """() when the section fits in the View itself, else all its members in blocks."""
+    if len(members) <= BLOCK_MEMBERS:
+        return ()
+    return tuple(MemberBlock(f"View{section}_{k // BLOCK_MEMBERS + 1}_", tuple(members[k:k + BLOCK_MEMBERS]))
+                 for k in range(0, len(members), BLOCK_MEMBERS))
+
+
+@dataclass(frozen=True)
 class Assignment:
+    """One statement: `target = value`, or, when `in_place`, the call `value` that writes `target`
+    through its last argument (or a statement without a single target when `target` is empty)."""
+
     target: str
     value: str
     comment: str = ""
+    in_place: bool = False
+
+    @property
+    def statement(self) -> str:
+        return self.value if self.in_place or not self.target else f"{self.target} = {self.value}"
 
 
 @dataclass(frozen=True)
@@ -107,6 +151,40 @@ class Check:
 class EdgeUpdate:
     frame: str
     assignments: tuple[Assignment, ...]
+
+
+@dataclass(frozen=True)
+class BodyPart:
+    """A private member function that holds one consecutive part of a long function body."""
+
+    name: str
+    lines: tuple[str, ...]
+    reads_inputs: bool
+
+
+@dataclass(frozen=True)
+class Body:
+    """The statements of one generated function (View::View, View::step, World::synchronize's checks),
+    comments included, without indentation: all of them, or, when split, the calls of its `parts`."""
+
+    lines: tuple[str, ...]
+    parts: tuple[BodyPart, ...] = ()
+
+
+def _body(groups: list[list[str]], name: str, call: str, limit: int = BODY_LIMIT) -> Body:
+    """`groups` (statements that stay together: a frame's update, a wind field's lines, a loop) as one
+    body, or split into parts `NAME_1_`, `NAME_2_`, ... of at most `limit` lines (or one group)."""
+    lines = [line for group in groups for line in group]
+    if len(lines) <= limit:
+        return Body(tuple(lines))
+    chunks: list[list[str]] = [[]]
+    for group in groups:
+        if chunks[-1] and len(chunks[-1]) + len(group) > limit:
+            chunks.append([])
+        chunks[-1].extend(group)
+    parts = tuple(BodyPart(f"{name}_{k}_", tuple(chunk), any("inputs." in line for line in chunk))
+                  for k, chunk in enumerate(chunks, start=1))
+    return Body(tuple(f"{part.name}({call});" for part in parts), parts)
 
 
 @dataclass(frozen=True)
@@ -142,10 +220,9 @@ class Plan:
     input_defaults: tuple[Assignment, ...]
     input_columns: tuple[Column, ...]
     checks: tuple[Check, ...]
-    constants: tuple[Member, ...]
+    constants: tuple[Member, ...]  # all of them, also when member_blocks declares them (and so on)
     constant_init: tuple[Assignment, ...]
     edges: tuple[Member, ...]
-    edge_init: tuple[Assignment, ...]
     edge_updates: tuple[EdgeUpdate, ...]
     composites: tuple[Member, ...]
     composite_updates: tuple[Assignment, ...]
@@ -159,14 +236,16 @@ class Plan:
     wind_data: tuple[plan_wind.WindBinding, ...]  # the gridded ones, whose data the source defines
     includes: tuple[str, ...]
     queries: tuple[QueryPlan, ...]
+    member_blocks: tuple[MemberBlock, ...]  # base classes of the View (large worlds only)
+    view_members: tuple[tuple[Member, ...], ...]  # constants, edges, composites, query members, twists declared in the View itself
+    constructor_body: Body  # View::View
+    step_body: Body  # View::step
+    check_body: Body  # the checks of World::synchronize
 
     @property
     def step_reads_inputs(self) -> bool:
         """Whether View::step reads its argument (if not, the template marks it unused)."""
-        lines = [a.value for e in self.edge_updates for a in e.assignments]
-        lines += [a.value for a in self.composite_updates + self.query_updates + self.twist_updates]
-        lines += [line for w in self.winds for line in w.per_step] + [line for a in self.aeros for line in a.per_step]
-        return any("inputs." in line for line in lines)
+        return bool(self.step_body.parts) or any("inputs." in line for line in self.step_body.lines)
 
     @property
     def member_initializers(self) -> str:
@@ -174,16 +253,61 @@ class Plan:
                          + [f"{a.member}({a.initializer})" for a in self.aeros])
 
 
+class _Part:
+    """The rotation R (a Mat3) or the position p (a Vec3) of a planned pose, in C++: a member, or an
+    expression on one. A planned part is computed only if something reads `expr`: the first read adds
+    its member and statement (after those of the parts it reads, which it reads first)."""
+
+    def __init__(self, frames: tuple[str, str], constant: bool, expr: str = "", make: Callable[[], str] | None = None) -> None:
+        self.frames = frames  # (reference, frame): R_reference_frame or p_reference_frame, the name of a member of it
+        self.constant = constant
+        self._expr = expr
+        self._make = make
+
+    @property
+    def expr(self) -> str:
+        if not self._expr:
+            assert self._make is not None
+            self._expr = self._make()
+            self._make = None
+        return self._expr
+
+
 @dataclass(frozen=True)
-class _Operand:
-    """A pose used in a composition: a member, or the identity."""
+class _Pose:
+    """A pose by its parts: R None is the identity (the reference's axes), p None zero (its origin)."""
 
-    expr: str
-    constant: bool
-    identity: bool = False
+    R: _Part | None
+    p: _Part | None
+    # (Y, T(top, Y), t) when this pose is T(top, Y) followed by pure translations, t in Y's axes: further
+    # translations add to t, and only the position asked for is rotated (not each one on the way).
+    shift: tuple[str, _Pose, _Part] | None = None
+
+    @property
+    def identity(self) -> bool:
+        return self.R is None and self.p is None
 
 
-_IDENTITY = _Operand("worldc::Transform::identity()", constant=True, identity=True)
+_IDENTITY = _Pose(None, None)
+
+
+def _transposed(expr: str) -> str:
+    return expr[: -len(".transpose()")] if expr.endswith(".transpose()") else f"{expr}.transpose()"
+
+
+def _apply(pose: _Pose, x: str) -> str:
+    """C++ for R x + p: the coordinates in the reference of a point given as `x` in the frame."""
+    if pose.R is None:
+        return x if pose.p is None else f"{pose.p.expr} + {x}"
+    rotated = f"{pose.R.expr} * {x}"
+    return rotated if pose.p is None else f"{rotated} + {pose.p.expr}"
+
+
+def _times(prefix: str, expr: str) -> str:
+    """`prefix` ('' or 'R * ') applied to `expr`, parenthesized unless it is a plain name or call."""
+    if not prefix or " " not in expr:
+        return prefix + expr
+    return f"{prefix}({expr})"
 
 
 def plan(world: model.Model, source_path: str, regenerate: str) -> Plan:
@@ -197,6 +321,7 @@ class _Planner:
         self.source_path = source_path
         self.regenerate = regenerate
         self.frames = {f.name: f for f in world.frames}
+        self.parents = {f.name: f.pose_parent for f in world.frames}
         self.depth: dict[str, int] = {ROOT: 0}
         for frame in self._tree_order():
             self.depth[frame.name] = self.depth[frame.pose_parent] + 1
@@ -207,9 +332,13 @@ class _Planner:
         self.composite_updates: list[Assignment] = []
         self.query_members: list[Member] = []
         self.query_updates: list[Assignment] = []
-        self.chains: dict[tuple[str, str], _Operand] = {}
-        self.fixed: dict[tuple[str, str], _Operand] = {}
-        self.relatives: dict[tuple[str, str], _Operand] = {}
+        self.chains: dict[tuple[str, str], _Pose] = {}
+        self.fixed: dict[tuple[str, str], _Pose] = {}
+        self.relatives: dict[tuple[str, str], _Pose] = {}
+        self.literals: dict[str, _Pose] = {}
+        self.edge_poses: dict[str, _Pose] = {}
+        self.relative_rotations: dict[tuple[_Part, _Part], _Part] = {}
+        self.operations: dict[tuple, _Part] = {}
         self.twist_members: list[Member] = []
         self.twist_updates: list[Assignment] = []
         self.twist_memo: dict[tuple[str, str], str | None] = {}
@@ -217,6 +346,12 @@ class _Planner:
         self.motion_constants: dict[tuple[str, str], str] = {}
 
     # --- names and trees ----------------------------------------------------------------------------
+    def _member(self, members: list[Member], cpp_type: str, base: str, comment: str) -> str:
+        """A new member of a section of the View, named after `base`."""
+        name = self._name(base)
+        members.append(Member(cpp_type, name, comment))
+        return name
+
     def _name(self, base: str) -> str:
         """A member name unique in the View: the readable base, numbered only on a collision."""
         name = base + "_"
@@ -246,15 +381,16 @@ class _Planner:
         return order
 
     def _parent(self, name: str) -> str:
-        return self.frames[name].pose_parent
+        return self.parents[name]
 
     def _lca(self, a: str, b: str) -> str:
-        while self.depth[a] > self.depth[b]:
-            a = self._parent(a)
-        while self.depth[b] > self.depth[a]:
-            b = self._parent(b)
+        depth, parent = self.depth, self.parents
+        while depth[a] > depth[b]:
+            a = parent[a]
+        while depth[b] > depth[a]:
+            b = parent[b]
         while a != b:
-            a, b = self._parent(a), self._parent(b)
+            a, b = parent[a], parent[b]
         return a
 
     # --- constant and per-step poses --------------------------------------------------------------------
@@ -286,7 +422,52 @@ class _Planner:
                     rotation = f"worldc::rotation_from_quaternion(worldc::quaternion({values}))"
         return rotation, position
 
-    def _fixed(self, top: str, frame: str) -> _Operand:
+    def _part(self, cpp_type: str, frames: tuple[str, str], comment: str, inputs: list[_Part], per_step: str,
+              statement: Callable[[str], Assignment], operation: str = "") -> _Part:
+        """A part computed from `inputs` by `statement(member)`: at construction when they are all constant,
+        else each step among the `per_step` updates ('composite' or 'query'). The same `operation` on the
+        same inputs, reached by another path, gives the same part."""
+        key = (operation, *inputs)
+        if operation and key in self.operations:
+            return self.operations[key]
+        constant = all(part.constant for part in inputs)
+
+        def make() -> str:
+            for part in inputs:
+                part.expr  # noqa: B018 (their members and statements first)
+            if constant:
+                members, updates, comment_end = self.constants, self.constant_init, " (constant)"
+            elif per_step == "composite":
+                members, updates, comment_end = self.composites, self.composite_updates, ""
+            else:
+                members, updates, comment_end = self.query_members, self.query_updates, ""
+            name = self._member(members, cpp_type, f"{'R' if cpp_type == MAT3 else 'p'}_{frames[0]}_{frames[1]}",
+                                comment + comment_end)
+            updates.append(statement(name))
+            return name
+
+        part = _Part(frames, constant, make=make)
+        if operation:
+            self.operations[key] = part
+        return part
+
+    def _literal(self, name: str) -> _Pose:
+        """The constant parts of a frame's own edge, its literal rotation and position (members when used)."""
+        if name in self.literals:
+            return self.literals[name]
+        parent = self._parent(name)
+        rotation, position = self._edge_literal(self.frames[name])
+        R = p = None
+        if rotation:
+            R = self._part(MAT3, (parent, name), f"orientation of '{name}' relative to '{parent}'", [], "",
+                           lambda member: Assignment(member, rotation))
+        if position:
+            p = self._part(VEC3, (parent, name), f"position of O_{name} relative to O_{parent}, in {parent} axes", [], "",
+                           lambda member: Assignment(member, position))
+        self.literals[name] = _Pose(R, p)
+        return self.literals[name]
+
+    def _fixed(self, top: str, frame: str) -> _Pose:
         """C(top, frame): the constant pose of `frame` relative to its ancestor `top` over fixed edges."""
         pending = []  # frames below the deepest memoized one, deepest first (iterative: trees can be deep)
         node = frame
@@ -295,34 +476,48 @@ class _Planner:
             node = self._parent(node)
         above = _IDENTITY if node == top else self.fixed[(top, node)]
         for node in reversed(pending):
-            rotation, position = self._edge_literal(self.frames[node])
-            if rotation or position:
-                literal = f"worldc::Transform({rotation or 'worldc::Mat3::Identity()'}, {position or 'worldc::Vec3::Zero()'})"
-                name = self._name(f"fixed_{top}_{node}")
-                value = literal if above.identity else f"{above.expr} * {literal}"
-                self.constants.append(Member("worldc::Transform", name, f"pose of '{node}' relative to '{top}' (constant)"))
-                self.constant_init.append(Assignment(name, value))
-                above = _Operand(name, constant=True)
+            above = self._compose(above, self._literal(node), top, self._parent(node), node)
             self.fixed[(top, node)] = above
         return above
 
-    def _compose(self, left: _Operand, right: _Operand, top: str, frame: str) -> _Operand:
-        if left.identity:
-            return right
-        if right.identity:
-            return left
-        value = f"{left.expr} * {right.expr}"
-        name = self._name(f"pose_{top}_{frame}")
-        comment = f"pose of '{frame}' relative to '{top}'"
-        if left.constant and right.constant:
-            self.constants.append(Member("worldc::Transform", name, comment + " (constant)"))
-            self.constant_init.append(Assignment(name, value))
-            return _Operand(name, constant=True)
-        self.composites.append(Member("worldc::Transform", name, comment))
-        self.composite_updates.append(Assignment(name, value))
-        return _Operand(name, constant=False)
+    def _compose(self, a: _Pose, b: _Pose, top: str, via: str, frame: str) -> _Pose:
+        """T(top, frame) = a * b, a = T(top, via) and b = T(via, frame): only the parts that are not shared."""
+        if a.identity:
+            return b
+        if b.identity:
+            return a
+        aR, ap, bR, bp = a.R, a.p, b.R, b.p
+        if aR is not None and bR is None:  # a translation b in the axes of a: p = p_Y + R_Y t
+            if a.shift is None:
+                Y, base, t = via, a, bp
+            else:
+                Y, base, shift = a.shift  # the same sum, in Y's axes, whatever the top
+                t = self._part(VEC3, (Y, frame), f"position of O_{frame} relative to O_{Y}, in {Y} axes", [shift, bp], "composite",
+                               lambda m: Assignment(m, f"{shift.expr} + {bp.expr}"), "+")
+            return _Pose(aR, self._moved(base.p, aR, t, top, frame), (Y, base, t))
+        if aR is None or bR is None:
+            R = aR or bR
+        else:
+            R = self._part(MAT3, (top, frame), f"orientation of '{frame}' relative to '{top}'", [aR, bR], "composite",
+                           lambda m: Assignment(m, f"worldc::compose_rotations({aR.expr}, {bR.expr}, {m})", in_place=True),
+                           "compose_rotations")
+        return _Pose(R, self._moved(ap, aR, bp, top, frame))
 
-    def _chain(self, top: str, frame: str) -> _Operand:
+    def _moved(self, ap: _Part | None, aR: _Part | None, bp: _Part | None, top: str, frame: str) -> _Part | None:
+        """p_top_frame = p_top_x + R_top_x p_x_frame, parts that are None being zero or the identity."""
+        if bp is None or (ap is None and aR is None):
+            return ap or bp
+        comment = f"position of O_{frame} relative to O_{top}, in {top} axes"
+        if aR is None:
+            return self._part(VEC3, (top, frame), comment, [ap, bp], "composite", lambda m: Assignment(m, f"{ap.expr} + {bp.expr}"), "+")
+        if ap is None:
+            return self._part(VEC3, (top, frame), comment, [aR, bp], "composite",
+                              lambda m: Assignment(m, f"worldc::rotate({aR.expr}, {bp.expr}, {m})", in_place=True), "rotate")
+        return self._part(VEC3, (top, frame), comment, [ap, aR, bp], "composite",
+                          lambda m: Assignment(m, f"worldc::compose_positions({ap.expr}, {aR.expr}, {bp.expr}, {m})", in_place=True),
+                          "compose_positions")
+
+    def _chain(self, top: str, frame: str) -> _Pose:
         """T(top, frame) for an ancestor `top` of `frame`."""
         if frame == top:
             return _IDENTITY
@@ -339,17 +534,17 @@ class _Planner:
         base = node  # head is T(top, base)
         for mover in reversed(movers):
             parent = self._parent(mover)
-            above = self._compose(head, self._fixed(base, parent), top, parent) if parent != base else head
+            above = self._compose(head, self._fixed(base, parent), top, base, parent) if parent != base else head
             if parent != base:
                 self.chains[(top, parent)] = above
-            head = self._compose(above, _Operand(_edge_name(mover), constant=False), top, mover)
+            head = self._compose(above, self.edge_poses[mover], top, parent, mover)
             self.chains[(top, mover)] = head
             base = mover
-        result = head if base == frame else self._compose(head, self._fixed(base, frame), top, frame)
+        result = head if base == frame else self._compose(head, self._fixed(base, frame), top, base, frame)
         self.chains[(top, frame)] = result
         return result
 
-    def _relative(self, subject: str, reference: str) -> _Operand:
+    def _relative(self, subject: str, reference: str) -> _Pose:
         """T(reference, subject): the pose of `subject` relative to `reference`, through their LCA."""
         key = (reference, subject)
         if key in self.relatives:
@@ -360,22 +555,48 @@ class _Planner:
         if to_reference.identity:
             result = to_subject
         else:
-            if to_subject.identity:
-                value = f"{to_reference.expr}.inverse()"
-            else:
-                value = f"worldc::relative({to_reference.expr}, {to_subject.expr})"
-            name = self._name(f"pose_{reference}_{subject}")
-            comment = f"pose of '{subject}' relative to '{reference}', through '{top}'"
-            if to_subject.constant and to_reference.constant:
-                self.constants.append(Member("worldc::Transform", name, comment + " (constant)"))
-                self.constant_init.append(Assignment(name, value))
-                result = _Operand(name, constant=True)
-            else:
-                self.query_members.append(Member("worldc::Transform", name, comment))
-                self.query_updates.append(Assignment(name, value))
-                result = _Operand(name, constant=False)
+            result = _Pose(self._relative_rotation(to_reference.R, to_subject.R),
+                           self._relative_position(to_reference, to_subject, reference, subject, top))
         self.relatives[key] = result
         return result
+
+    def _relative_rotation(self, Rb: _Part | None, Ra: _Part | None) -> _Part | None:
+        """R_b_a = R_l_b^T R_l_a, once for each pair of axes."""
+        if Rb is None or Ra is Rb:
+            return Ra
+        if Ra is None:
+            return _Part((Rb.frames[1], Rb.frames[0]), Rb.constant, make=lambda: _transposed(Rb.expr))
+        if (Rb, Ra) in self.relative_rotations:
+            return self.relative_rotations[(Rb, Ra)]
+        if (Ra, Rb) in self.relative_rotations:
+            other = self.relative_rotations[(Ra, Rb)]
+            return _Part((Rb.frames[1], Ra.frames[1]), other.constant, make=lambda: _transposed(other.expr))
+        frames = (Rb.frames[1], Ra.frames[1])
+        part = self._part(MAT3, frames, f"orientation of '{frames[1]}' relative to '{frames[0]}'", [Rb, Ra], "query",
+                          lambda m: Assignment(m, f"worldc::relative_rotation({Rb.expr}, {Ra.expr}, {m})", in_place=True))
+        self.relative_rotations[(Rb, Ra)] = part
+        return part
+
+    def _relative_position(self, b: _Pose, a: _Pose, reference: str, subject: str, top: str) -> _Part | None:
+        """p_b_a = R_l_b^T (p_l_a - p_l_b): O_subject relative to O_reference in reference axes."""
+        R, pb, pa = b.R, b.p, a.p
+        if pa is pb:
+            return None
+        if R is None and pb is None:
+            return pa
+        comment = f"position of O_{subject} relative to O_{reference}, in {reference} axes, through '{top}'"
+        frames = (reference, subject)
+        if R is None:
+            if pa is None:
+                return self._part(VEC3, frames, comment, [pb], "query", lambda m: Assignment(m, f"-{pb.expr}"), "-")
+            return self._part(VEC3, frames, comment, [pa, pb], "query", lambda m: Assignment(m, f"{pa.expr} - {pb.expr}"), "a - b")
+        if pb is None:
+            return self._part(VEC3, frames, comment, [R, pa], "query",
+                              lambda m: Assignment(m, f"worldc::rotate_back({R.expr}, {pa.expr}, {m})", in_place=True), "rotate_back")
+        inputs = [R, pb] + ([pa] if pa is not None else [])
+        return self._part(VEC3, frames, comment, inputs, "query",
+                          lambda m: Assignment(m, f"worldc::relative_position({R.expr}, {pb.expr}, {pa.expr if pa else _ZERO}, {m})",
+                                               in_place=True), "relative_position")
 
     def _rotation(self, target: str, source: str) -> str:
         """C++ prefix `R_target_source * ` that expresses a vector given in `source` axes in `target`
@@ -384,20 +605,20 @@ class _Planner:
             return ""
         for table in (self.relatives, self.chains):
             if (target, source) in table:
-                pose = table[(target, source)]
-                return "" if pose.identity else f"{pose.expr}.R * "
+                R = table[(target, source)].R
+                return "" if R is None else f"{R.expr} * "
             if (source, target) in table:
-                pose = table[(source, target)]
-                return "" if pose.identity else f"{pose.expr}.R.transpose() * "
-        pose = self._relative(source, target)
-        return "" if pose.identity else f"{pose.expr}.R * "
+                R = table[(source, target)].R
+                return "" if R is None else f"{_transposed(R.expr)} * "
+        R = self._relative(source, target).R
+        return "" if R is None else f"{R.expr} * "
 
     def _origin(self, top: str, frame: str) -> str:
         """C++ for the position of O_frame relative to O_top, in top axes."""
         if frame == top:
             return _ZERO
-        pose = self._relative(frame, top)
-        return _ZERO if pose.identity else f"{pose.expr}.p"
+        p = self._relative(frame, top).p
+        return _ZERO if p is None else p.expr
 
     # --- twists along the twist tree ----------------------------------------------------------------
     def _twist_parent(self, name: str) -> str:
@@ -437,8 +658,8 @@ class _Planner:
         else:
             key = (frame.name, which)
             if key not in self.motion_constants:
-                member = self._name(f"{which}_{frame.name}")
-                self.constants.append(Member("worldc::Vec3", member, f"{which} of '{frame.name}' in {motion.in_frame} axes (constant)"))
+                member = self._member(self.constants, "worldc::Vec3", f"{which}_{frame.name}",
+                                      f"{which} of '{frame.name}' in {motion.in_frame} axes (constant)")
                 self.constant_init.append(Assignment(member, f"worldc::Vec3({', '.join(cpp.double(v) for v in motion.values)})"))
                 self.motion_constants[key] = member
             value = self.motion_constants[key]
@@ -467,8 +688,8 @@ class _Planner:
                     value = local
                 else:
                     value = f"worldc::chain_twist({above}, {self._origin(top, parent)}, {self._origin(top, node)}, {local or 'worldc::Twist()'})"
-                result = self._name(f"twist_{top}_{node}")
-                self.twist_members.append(Member("worldc::Twist", result, f"twist of '{node}' relative to '{top}', at O_{node}, in {top} axes"))
+                result = self._member(self.twist_members, "worldc::Twist", f"twist_{top}_{node}",
+                                      f"twist of '{node}' relative to '{top}', at O_{node}, in {top} axes")
                 self.twist_updates.append(Assignment(result, value))
             self.twist_memo[(top, node)] = result
             above = result
@@ -484,7 +705,7 @@ class _Planner:
                 summary = "aero element, " + summary
             frames.append(FramePlan(frame.name, cpp.tag(frame.name), summary, frame.pose_parent,
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
-        groups, defaults, columns, checks, edges, edge_init, updates = self._inputs(order)
+        groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
         for wind in self.world.winds:
             binding = plan_wind.bind(wind, self._name(f"wind_{wind.name}")[:-1] + "_")
@@ -505,6 +726,17 @@ class _Planner:
         if aeros:
             includes += ["worldc/aero/lifting_line.hpp", "worldc/aero/spanwise.hpp"]
         stem = self.world.name
+        sections = ((self.constants, "Constants"), (edges, "Edges"), (self.composites, "Compositions"),
+                    (self.query_members, "Relative"), (self.twist_members, "Twists"))
+        constructor = [[f"{a.statement};"] for a in self.constant_init] + [list(w.construction) for w in winds if w.construction]
+        step = [[f"// frame '{e.frame}'"] + [f"{a.statement};" + (f"  // {a.comment}" if a.comment else "") for a in e.assignments]
+                for e in updates]
+        for title, section in (("shared compositions", self.composite_updates), ("relative poses of the queries", self.query_updates),
+                               ("twists along the twist tree", self.twist_updates)):
+            step += [([f"// {title}"] if k == 0 else []) + [f"{a.statement};"] for k, a in enumerate(section)]
+        step += [[f"// wind '{w.name}'"] + list(w.per_step) for w in winds if w.per_step]
+        step += [[f"// aero '{a.name}': the wind at each control point, then the lifting line in the full and the mean flow"]
+                 + list(a.per_step) for a in aeros]
         return Plan(
             world=self.world.name,
             namespace=self.world.name,
@@ -522,7 +754,6 @@ class _Planner:
             constants=tuple(self.constants),
             constant_init=tuple(self.constant_init),
             edges=tuple(edges),
-            edge_init=tuple(edge_init),
             edge_updates=tuple(updates),
             composites=tuple(self.composites),
             composite_updates=tuple(self.composite_updates),
@@ -536,6 +767,11 @@ class _Planner:
             wind_data=tuple(w for w in winds if w.data_name),
             includes=tuple(includes),
             queries=tuple(queries),
+            member_blocks=tuple(b for section, title in sections for b in _blocks(section, title)),
+            view_members=tuple(() if _blocks(section, title) else tuple(section) for section, title in sections),
+            constructor_body=_body(constructor, "construct", ""),
+            step_body=_body(step, "step", "inputs"),
+            check_body=_body([[f"{c.call};"] for c in checks], "check", "inputs, status"),
         )
 
     def _inputs(self, order: list[model.Frame]):
@@ -544,7 +780,6 @@ class _Planner:
         columns: list[Column] = []
         checks: list[Check] = []
         edges: list[Member] = []
-        edge_init: list[Assignment] = []
         updates: list[EdgeUpdate] = []
         for frame in order:
             name = frame.name
@@ -557,14 +792,15 @@ class _Planner:
                     checks.append(Check(f"worldc::{check}({source}.{field}, {cpp.string(name)}, {cpp.string(field)}, status)"))
 
             if frame.moving:
-                edge = _edge_name(name)
-                self.used_names.add(edge)
-                edges.append(Member("worldc::Transform", edge, f"pose of '{name}' relative to '{frame.pose_parent}', updated each step"))
-                rotation, position = self._edge_literal(frame)
-                if rotation:
-                    edge_init.append(Assignment(f"{edge}.R", rotation))
-                if position:
-                    edge_init.append(Assignment(f"{edge}.p", position))
+                parent = frame.pose_parent
+                literal = self._literal(name)  # the constant part of the edge, if any
+
+                def moving_part(cpp_type: str, what: str) -> _Part:
+                    member = self._member(edges, cpp_type, f"{'R' if cpp_type == MAT3 else 'p'}_{parent}_{name}",
+                                          f"{what}, updated each step")
+                    return _Part((parent, name), constant=False, expr=member)
+
+                R, p = literal.R, literal.p
                 assignments: list[Assignment] = []
                 ned = frame.orientation_is_input and frame.orientation.kind == "ned"
                 if frame.position_is_input:
@@ -573,24 +809,28 @@ class _Planner:
                     for component, unit_kind in model.COORDINATES[kind]:
                         scalar(f"position.{component}", UNIT_OF_KIND[unit_kind], f"{component} of O_{name} relative to {frame.pose_parent} ({kind})",
                                "check_latitude" if component == "latitude" else "check_finite")
+                    p = moving_part(VEC3, f"position of O_{name} relative to O_{parent}, in {parent} axes")
                     if ned:
                         # Position and NED axes from one sine and cosine of each angle.
-                        assignments.append(Assignment("", f"worldc::ned_frame_at({source}.position, {edge}.p, {edge}.R)", "position, then north, east, down there"))
+                        R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
+                        assignments.append(Assignment("", f"worldc::ned_frame_at({source}.position, {p.expr}, {R.expr})", "position, then north, east, down there"))
                     else:
-                        assignments.append(Assignment(f"{edge}.p", f"{TO_VEC3[kind]}({source}.position)"))
+                        assignments.append(Assignment(p.expr, f"{TO_VEC3[kind]}({source}.position)"))
                 if frame.orientation_is_input and not ned:
                     kind = frame.orientation.kind
                     fields.append(Field(INPUT_TYPES[kind], "orientation", f"of {name} relative to {frame.pose_parent} ({kind})"))
                     quaternion = kind == "quaternion_wxyz"
+                    R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
                     for component, unit_kind in model.ORIENTATIONS[kind]:
                         scalar(f"orientation.{component}", UNIT_OF_KIND[unit_kind], f"{component} of {name} relative to {frame.pose_parent} ({kind})",
                                "" if quaternion else "check_finite")
                     if quaternion:
                         checks.append(Check(f"worldc::check_unit_quaternion({source}.orientation, {cpp.string(name)}, \"orientation\", status)"))
                         defaults.append(Assignment(f"{name}.orientation.w", "1.0"))
-                        assignments.append(Assignment(f"{edge}.R", f"worldc::rotation_from_quaternion(worldc::normalized({source}.orientation))"))
+                        assignments.append(Assignment(R.expr, f"worldc::rotation_from_quaternion(worldc::normalized({source}.orientation))"))
                     else:
-                        assignments.append(Assignment(f"{edge}.R", f"worldc::rotation_from_euler321({source}.orientation)"))
+                        assignments.append(Assignment(R.expr, f"worldc::rotation_from_euler321({source}.orientation)"))
+                self.edge_poses[name] = _Pose(R, p)
                 updates.append(EdgeUpdate(name, tuple(assignments)))
             for which, unit, what in (("velocity", "m/s", f"of O_{name}"), ("angular_velocity", "rad/s", f"of {name}")):
                 motion = frame.motion(which)
@@ -601,7 +841,7 @@ class _Planner:
                     scalar(f"{which}.{component}", unit, f"{component} of the {which.replace('_', ' ')} {what} relative to {frame.twist_parent}, in {motion.in_frame} axes")
             if fields:
                 groups.append(InputGroup(name, tuple(fields)))
-        return groups, defaults, columns, checks, edges, edge_init, updates
+        return groups, defaults, columns, checks, edges, updates
 
     def _point(self, query: model.Query, subject: str):
         """The `at` point of a query: (C++ for its coordinates in the subject frame, parameter, driver
@@ -615,10 +855,9 @@ class _Planner:
                             for component, unit_kind in model.COORDINATES[kind])
             argument = f"worldc::Point<{self.world.name}::{of_tag}>({TO_VEC3[kind]}({variable}))"
             return "at.xyz()", f"const worldc::Point<{of_tag}>& at", (Field(INPUT_TYPES[kind], variable, ""),), columns, argument
-        member = self._name(f"point_{name}")
+        member = self._member(self.constants, "worldc::Vec3", f"point_{name}", f"the point of query '{name}', in {subject} coordinates")
         values = ", ".join(cpp.double(v) for v in query.at.values)
         literal = f"worldc::Vec3({values})" if query.at.kind == "cartesian" else f"{TO_VEC3[query.at.kind]}({MAKE[query.at.kind]}({values}))"
-        self.constants.append(Member("worldc::Vec3", member, f"the point of query '{name}', in {subject} coordinates"))
         self.constant_init.append(Assignment(member, literal))
         return member, "", (), (), ""
 
@@ -632,33 +871,35 @@ class _Planner:
         if query.kind == "wrench":
             return self._wrench_query(query)
         subject, reference, target = query.of, query.relative_to, query.in_frame
-        pose = self._relative(subject, reference).expr
+        pose = self._relative(subject, reference)
         of_tag, ref_tag = cpp.tag(subject), cpp.tag(reference)
         name = query.name
         if query.kind == "orientation":
             return_type = f"worldc::Orientation<{of_tag}, {ref_tag}>"
-            body = (f"return {return_type}({pose}.R);",)
+            body = (f"return {return_type}({_ONE if pose.R is None else pose.R.expr});",)
             description = f"orientation of {subject} relative to {reference}"
             return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "",
                              _orientation_columns(name, "r", query.representation, ""))
         rotate = self._rotation(target, reference)
         in_tag = cpp.tag(target)
         position_type = f"worldc::Position<{of_tag}, {ref_tag}, {in_tag}>"
+        position = _ZERO if pose.p is None else f"{rotate}{pose.p.expr}"
         if query.kind == "pose":
             return_type = f"worldc::Pose<{of_tag}, {ref_tag}, {in_tag}>"
-            body = (f"return {return_type}({position_type}({rotate}{pose}.p), worldc::Orientation<{of_tag}, {ref_tag}>({pose}.R));",)
+            rotation = _ONE if pose.R is None else pose.R.expr
+            body = (f"return {return_type}({position_type}({position}), worldc::Orientation<{of_tag}, {ref_tag}>({rotation}));",)
             description = f"pose of {subject} relative to {reference}, position in {target} axes"
             columns = _position_columns(name, "r.position()", "cartesian", ".position") + _orientation_columns(name, "r.orientation()", query.representation, ".orientation")
             return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "", columns)
         columns = _position_columns(name, "r", query.representation, "")
         if query.at is None:
-            body = (f"return {position_type}({rotate}{pose}.p);",)
+            body = (f"return {position_type}({position});",)
             description = f"position of O_{subject} relative to O_{reference}, in {target} axes"
             return QueryPlan(name, description, position_type, f"{name}_type", "", body, (), (), "", columns)
         return_type = f"worldc::Position<worldc::PointOf<{of_tag}>, {ref_tag}, {in_tag}>"
         description = f"position of a point given in {subject} coordinates ({query.at.kind}), relative to O_{reference}, in {target} axes"
         coordinates, parameter, variables, argument_columns, argument = self._point(query, subject)
-        body = (f"return {return_type}({rotate}{pose}.apply({coordinates}));",)
+        body = (f"return {return_type}({_times(rotate, _apply(pose, coordinates))});",)
         return QueryPlan(name, description, return_type, f"{name}_type", parameter, body, variables, argument_columns, argument, columns)
 
     def _motion_query(self, query: model.Query) -> QueryPlan:
@@ -697,8 +938,7 @@ class _Planner:
         """C++ for a point of `subject` (its origin when `coordinates` is None) relative to O_top, in top axes."""
         if coordinates is None:
             return self._origin(top, subject)
-        pose = self._relative(subject, top)
-        return coordinates if pose.identity else f"{pose.expr}.apply({coordinates})"
+        return _apply(self._relative(subject, top), coordinates)
 
     def _point_velocity(self, subject: str, reference: str, point: str) -> tuple[str, str]:
         """(G, C++ for the twist of `subject` relative to `reference` reduced at `point`), G being their
@@ -727,9 +967,9 @@ class _Planner:
         for wind in fields:
             pose = self._relative(subject, wind.frame)
             if coordinates is None:
-                local = _ZERO if pose.identity else f"{pose.expr}.p"
+                local = _ZERO if pose.p is None else pose.p.expr
             else:
-                local = coordinates if pose.identity else f"{pose.expr}.apply({coordinates})"
+                local = _apply(pose, coordinates)
             lines.append(f"w += {self._rotation(axes, wind.frame)}{_wind_member(wind.name)}.at({local});  // wind '{wind.name}'")
         if relative:
             earth = self.earth
@@ -768,7 +1008,7 @@ class _Planner:
             lines += [f"    const worldc::Vec3& p = {binding.member}.strip(i).control_point;", "    worldc::Vec3 w = worldc::Vec3::Zero();"]
         for wind in self.world.winds:
             pose = self._relative(name, wind.frame)
-            local = "p" if pose.identity else f"{pose.expr}.apply(p)"
+            local = _apply(pose, "p")
             lines.append(f"    w += {self._rotation(name, wind.frame)}{_wind_member(wind.name)}.at({local});  // wind '{wind.name}'")
         lines += [f"    {binding.winds_member}[i] = {'w' if self.world.winds else 'worldc::Vec3::Zero()'};", "}"]
         top = self._twist_lca(name, self.earth)
@@ -813,8 +1053,8 @@ class _Planner:
                 f"{binding.member}.reshape({index}, shape_{name});"]
 
     def _aero_query(self, query: model.Query) -> QueryPlan:
-        """Results of the last step's lifting-line solve: the wrenches and the mean wind of an element,
-        or the spanwise circulation and effective angle of attack of one surface."""
+        """Results of the last step's lifting-line solve: the delta wrench and the mean wind of an
+        element, or the spanwise circulation and effective angle of attack of one surface."""
         name = query.name
         if query.kind in ("circulation", "angle_of_attack"):
             surface = next(s for s in self.world.surfaces if s.name == query.of)
@@ -881,7 +1121,11 @@ class _Planner:
         qualified = f"worldc::WrenchAt<{at_tag.replace('frame::', self.world.name + '::frame::')}, {self.world.name}::{of_tag}>"
         arguments.insert(0, f"{qualified}(worldc::to_vec3(force_{name}), worldc::to_vec3(moment_{name}))")
         pose = self._relative(subject, target_frame)
-        moved = wrench if pose.identity else f"{wrench}.transformed({pose.expr})"
+        moved = wrench  # transformed by T = (R, p): rotated(R).moved_by(p) (worldc/screw.hpp)
+        if pose.R is not None:
+            moved += f".rotated({pose.R.expr})"
+        if pose.p is not None:
+            moved += f".moved_by({pose.p.expr})"
         rotate = self._rotation(axes, target_frame)
         value = moved if not rotate else f"{moved}.rotated({rotate[:-3]})"
         return_type = f"worldc::WrenchAt<{cpp.tag(target_frame)}, {cpp.tag(axes)}>"
@@ -891,10 +1135,6 @@ class _Planner:
                    + _vector_columns(name, "r.moment()", ".moment", "N.m", f"moment about O_{target_frame}"))
         return QueryPlan(name, description, return_type, f"{name}_type", ", ".join(parameters), body, tuple(variables), tuple(columns),
                          ", ".join(arguments), outputs)
-
-
-def _edge_name(frame: str) -> str:
-    return f"edge_{frame}_"
 
 
 def _summary(frame: model.Frame) -> str:

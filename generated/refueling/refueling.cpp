@@ -53,119 +53,123 @@ Inputs::Inputs()
 View::View()
     : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul), aero_ReceiverAero_(make_aero_ReceiverAero())
 {
-    fixed_ReceiverBody_ProbeTip_ = worldc::Transform(worldc::Mat3::Identity(), worldc::Vec3(8.2, 0.6, -1.1));
-    fixed_TankerBody_HoseExit_ = worldc::Transform(worldc::Mat3::Identity(), worldc::Vec3(-20.1, 8.5, 1.2));
-    fixed_ReceiverBody_ReceiverHDU_ = worldc::Transform(worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0)), worldc::Vec3(6.0, 0.0, -0.5));
-    fixed_TankerBody_TankerWake_ = worldc::Transform(worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0)), worldc::Vec3(-30.0, 0.0, 0.0));
-    fixed_ReceiverBody_BowWave_ = worldc::Transform(worldc::Mat3::Identity(), worldc::Vec3(9.5, 0.0, 0.0));
-    pose_BowWave_ProbeTip_ = worldc::relative(fixed_ReceiverBody_BowWave_, fixed_ReceiverBody_ProbeTip_);
-    fixed_ECEF_GustOrigin_ = worldc::Transform(worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182), worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0)));
-    fixed_ECEF_GustAxes_ = fixed_ECEF_GustOrigin_ * worldc::Transform(worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0)), worldc::Vec3::Zero());
-    pose_TankerWake_HoseExit_ = worldc::relative(fixed_TankerBody_TankerWake_, fixed_TankerBody_HoseExit_);
-    pose_BowWave_ReceiverAero_ = fixed_ReceiverBody_BowWave_.inverse();
+    p_TankerBody_HoseExit_ = worldc::Vec3(-20.1, 8.5, 1.2);
+    p_ReceiverBody_ProbeTip_ = worldc::Vec3(8.2, 0.6, -1.1);
+    R_ReceiverBody_ReceiverHDU_ = worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0));
+    p_ReceiverBody_ReceiverHDU_ = worldc::Vec3(6.0, 0.0, -0.5);
+    R_TankerBody_TankerWake_ = worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0));
+    p_TankerBody_TankerWake_ = worldc::Vec3(-30.0, 0.0, 0.0);
+    p_ReceiverBody_BowWave_ = worldc::Vec3(9.5, 0.0, 0.0);
+    p_BowWave_ProbeTip_ = p_ReceiverBody_ProbeTip_ - p_ReceiverBody_BowWave_;
+    R_ECEF_GustOrigin_ = worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182);
+    R_GustOrigin_GustAxes_ = worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0));
+    worldc::compose_rotations(R_ECEF_GustOrigin_, R_GustOrigin_GustAxes_, R_ECEF_GustAxes_);
+    p_ECEF_GustOrigin_ = worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0));
+    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_HoseExit_, p_TankerWake_HoseExit_);
+    p_BowWave_ReceiverAero_ = -p_ReceiverBody_BowWave_;
     wind_VerticalGust_.set(8.0, 106.68, 0.0, worldc::Vec3(0.0, 0.0, -1.0));
 }
 
 probe_in_drogue_type View::probe_in_drogue() const
 {
-    return worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue>(worldc::Position<frame::ProbeTip, frame::Drogue, frame::Drogue>(pose_Drogue_ProbeTip_.p), worldc::Orientation<frame::ProbeTip, frame::Drogue>(pose_Drogue_ProbeTip_.R));
+    return worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue>(worldc::Position<frame::ProbeTip, frame::Drogue, frame::Drogue>(p_Drogue_ProbeTip_), worldc::Orientation<frame::ProbeTip, frame::Drogue>(R_TankerBody_ReceiverBody_));
 }
 
 probe_position_type View::probe_position() const
 {
-    return worldc::Position<frame::ProbeTip, frame::ECEF, frame::ECEF>(pose_ECEF_ProbeTip_.p);
+    return worldc::Position<frame::ProbeTip, frame::ECEF, frame::ECEF>(p_ECEF_ProbeTip_);
 }
 
 receiver_in_tanker_type View::receiver_in_tanker() const
 {
-    return worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(worldc::Position<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(pose_TankerBody_ReceiverBody_.p), worldc::Orientation<frame::ReceiverBody, frame::TankerBody>(pose_TankerBody_ReceiverBody_.R));
+    return worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(worldc::Position<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(p_TankerBody_ReceiverBody_), worldc::Orientation<frame::ReceiverBody, frame::TankerBody>(R_TankerBody_ReceiverBody_));
 }
 
 drogue_in_hdu_type View::drogue_in_hdu() const
 {
-    return worldc::Position<frame::Drogue, frame::ReceiverHDU, frame::ReceiverHDU>(pose_ReceiverHDU_Drogue_.p);
+    return worldc::Position<frame::Drogue, frame::ReceiverHDU, frame::ReceiverHDU>(p_ReceiverHDU_Drogue_);
 }
 
 hdu_point_wgs84_type View::hdu_point_wgs84(const worldc::Point<frame::ReceiverHDU>& at) const
 {
-    return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(pose_ECEF_ReceiverHDU_.apply(at.xyz()));
+    return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(R_ECEF_ReceiverHDU_ * at.xyz() + p_ECEF_ReceiverHDU_);
 }
 
 wake_attitude_type View::wake_attitude() const
 {
-    return worldc::Orientation<frame::TankerWake, frame::TankerCarriedNED>(pose_TankerCarriedNED_TankerWake_.R);
+    return worldc::Orientation<frame::TankerWake, frame::TankerCarriedNED>(R_TankerCarriedNED_TankerWake_);
 }
 
 closure_velocity_type View::closure_velocity() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, pose_ECEF_ProbeTip_.p, twist_ECEF_Drogue_, pose_ECEF_Drogue_.p, pose_ECEF_ProbeTip_.p);
-    return worldc::Velocity<frame::ProbeTip, frame::Drogue, frame::Drogue>(pose_ECEF_Drogue_.R.transpose() * t.linear);
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, twist_ECEF_Drogue_, p_ECEF_Drogue_, p_ECEF_ProbeTip_);
+    return worldc::Velocity<frame::ProbeTip, frame::Drogue, frame::Drogue>(R_ECEF_TankerBody_.transpose() * t.linear);
 }
 
 receiver_rate_type View::receiver_rate() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, twist_ECEF_TankerBody_, pose_ECEF_TankerBody_.p, pose_ECEF_ReceiverBody_.p);
-    return worldc::AngularVelocity<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(pose_ECEF_TankerBody_.R.transpose() * t.angular);
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_);
+    return worldc::AngularVelocity<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(R_ECEF_TankerBody_.transpose() * t.angular);
 }
 
 probe_twist_type View::probe_twist() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, pose_ECEF_ProbeTip_.p, twist_ECEF_TankerBody_, pose_ECEF_TankerBody_.p, pose_ECEF_ProbeTip_.p);
-    return worldc::TwistOf<frame::ProbeTip, frame::TankerBody, frame::ProbeTip, frame::TankerBody>(t.rotated(pose_ECEF_TankerBody_.R.transpose()));
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_);
+    return worldc::TwistOf<frame::ProbeTip, frame::TankerBody, frame::ProbeTip, frame::TankerBody>(t.rotated(R_ECEF_TankerBody_.transpose()));
 }
 
 tanker_ned_rate_type View::tanker_ned_rate() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_TankerCarriedNED_, edge_TankerCarriedNED_.p, worldc::Twist(), worldc::Vec3::Zero(), edge_TankerCarriedNED_.p);
-    return worldc::AngularVelocity<frame::TankerCarriedNED, frame::ECEF, frame::TankerCarriedNED>(edge_TankerCarriedNED_.R.transpose() * t.angular);
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_TankerCarriedNED_, p_ECEF_TankerCarriedNED_, worldc::Twist(), worldc::Vec3::Zero(), p_ECEF_TankerCarriedNED_);
+    return worldc::AngularVelocity<frame::TankerCarriedNED, frame::ECEF, frame::TankerCarriedNED>(R_ECEF_TankerCarriedNED_.transpose() * t.angular);
 }
 
 hdu_point_motion_type View::hdu_point_motion(const worldc::Point<frame::ReceiverHDU>& at) const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ReceiverHDU_, pose_ECEF_ReceiverHDU_.p, worldc::Twist(), worldc::Vec3::Zero(), pose_ECEF_ReceiverHDU_.apply(at.xyz()));
-    return worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ReceiverCarriedNED>(edge_ReceiverCarriedNED_.R.transpose() * t.linear);
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, worldc::Twist(), worldc::Vec3::Zero(), R_ECEF_ReceiverHDU_ * at.xyz() + p_ECEF_ReceiverHDU_);
+    return worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ReceiverCarriedNED>(R_ECEF_ReceiverCarriedNED_.transpose() * t.linear);
 }
 
 probe_load_type View::probe_load(const worldc::WrenchAt<frame::ProbeTip, frame::ProbeTip>& wrench) const
 {
-    return worldc::WrenchAt<frame::ReceiverBody, frame::ReceiverBody>(wrench.value().transformed(fixed_ReceiverBody_ProbeTip_));
+    return worldc::WrenchAt<frame::ReceiverBody, frame::ReceiverBody>(wrench.value().moved_by(p_ReceiverBody_ProbeTip_));
 }
 
 wind_at_probe_type View::wind_at_probe() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += pose_TankerWake_ProbeTip_.R.transpose() * wind_TankerVortices_.at(pose_TankerWake_ProbeTip_.p);  // wind 'TankerVortices'
-    w += pose_BowWave_ProbeTip_.R.transpose() * wind_ReceiverBowWave_.at(pose_BowWave_ProbeTip_.p);  // wind 'ReceiverBowWave'
-    w += pose_TankerBody_ProbeTip_.R.transpose() * wind_Turbulence_.at(pose_TankerBody_ProbeTip_.p);  // wind 'Turbulence'
-    w += pose_GustAxes_ProbeTip_.R.transpose() * wind_VerticalGust_.at(pose_GustAxes_ProbeTip_.p);  // wind 'VerticalGust'
+    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
+    w += wind_ReceiverBowWave_.at(p_BowWave_ProbeTip_);  // wind 'ReceiverBowWave'
+    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
+    w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
 wind_at_drogue_type View::wind_at_drogue() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += fixed_TankerBody_TankerWake_.R * wind_TankerVortices_.at(pose_TankerWake_Drogue_.p);  // wind 'TankerVortices'
-    w += pose_TankerBody_BowWave_.R * wind_ReceiverBowWave_.at(pose_BowWave_Drogue_.p);  // wind 'ReceiverBowWave'
-    w += wind_Turbulence_.at(pose_TankerBody_Drogue_.p);  // wind 'Turbulence'
-    w += pose_TankerBody_GustAxes_.R * wind_VerticalGust_.at(pose_GustAxes_Drogue_.p);  // wind 'VerticalGust'
+    w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  // wind 'TankerVortices'
+    w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(p_BowWave_Drogue_);  // wind 'ReceiverBowWave'
+    w += wind_Turbulence_.at(p_TankerBody_Drogue_);  // wind 'Turbulence'
+    w += R_GustAxes_TankerBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_Drogue_);  // wind 'VerticalGust'
     return worldc::WindAt<frame::Drogue, frame::TankerBody>(w);
 }
 
 wake_at_drogue_type View::wake_at_drogue() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += pose_TankerWake_Drogue_.R.transpose() * wind_TankerVortices_.at(pose_TankerWake_Drogue_.p);  // wind 'TankerVortices'
+    w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  // wind 'TankerVortices'
     return worldc::WindAt<frame::Drogue, frame::Drogue>(w);
 }
 
 probe_airflow_type View::probe_airflow() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += pose_ReceiverBody_TankerWake_.R * wind_TankerVortices_.at(pose_TankerWake_ProbeTip_.p);  // wind 'TankerVortices'
-    w += fixed_ReceiverBody_BowWave_.R * wind_ReceiverBowWave_.at(pose_BowWave_ProbeTip_.p);  // wind 'ReceiverBowWave'
-    w += pose_TankerBody_ReceiverBody_.R.transpose() * wind_Turbulence_.at(pose_TankerBody_ProbeTip_.p);  // wind 'Turbulence'
-    w += pose_ReceiverBody_GustAxes_.R * wind_VerticalGust_.at(pose_GustAxes_ProbeTip_.p);  // wind 'VerticalGust'
-    w -= pose_ECEF_ReceiverBody_.R.transpose() * worldc::relative_twist(twist_ECEF_ProbeTip_, pose_ECEF_ProbeTip_.p, worldc::Twist(), worldc::Vec3::Zero(), pose_ECEF_ProbeTip_.p).linear;  // minus the point's velocity relative to 'ECEF'
+    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
+    w += wind_ReceiverBowWave_.at(p_BowWave_ProbeTip_);  // wind 'ReceiverBowWave'
+    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
+    w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
+    w -= R_ECEF_ReceiverBody_.transpose() * worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, worldc::Twist(), worldc::Vec3::Zero(), p_ECEF_ProbeTip_).linear;  // minus the point's velocity relative to 'ECEF'
     return worldc::RelativeWindAt<frame::ProbeTip, frame::ReceiverBody>(w);
 }
 
@@ -173,10 +177,10 @@ void View::hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t c
 {
     for (std::size_t i = 0; i < count; ++i) {
         worldc::Vec3 w = worldc::Vec3::Zero();
-        w += pose_TankerWake_HoseExit_.R.transpose() * wind_TankerVortices_.at(pose_TankerWake_HoseExit_.apply(points[i].xyz()));  // wind 'TankerVortices'
-        w += pose_BowWave_HoseExit_.R.transpose() * wind_ReceiverBowWave_.at(pose_BowWave_HoseExit_.apply(points[i].xyz()));  // wind 'ReceiverBowWave'
-        w += fixed_TankerBody_HoseExit_.R.transpose() * wind_Turbulence_.at(fixed_TankerBody_HoseExit_.apply(points[i].xyz()));  // wind 'Turbulence'
-        w += pose_GustAxes_HoseExit_.R.transpose() * wind_VerticalGust_.at(pose_GustAxes_HoseExit_.apply(points[i].xyz()));  // wind 'VerticalGust'
+        w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(R_TankerBody_TankerWake_.transpose() * points[i].xyz() + p_TankerWake_HoseExit_);  // wind 'TankerVortices'
+        w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(R_TankerBody_ReceiverBody_.transpose() * points[i].xyz() + p_BowWave_HoseExit_);  // wind 'ReceiverBowWave'
+        w += wind_Turbulence_.at(p_TankerBody_HoseExit_ + points[i].xyz());  // wind 'Turbulence'
+        w += R_GustAxes_TankerBody_.transpose() * wind_VerticalGust_.at(R_GustAxes_TankerBody_ * points[i].xyz() + p_GustAxes_HoseExit_);  // wind 'VerticalGust'
         winds[i] = worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>(w);
     }
 }
@@ -212,54 +216,55 @@ wing_alpha_type View::wing_alpha() const
 void View::step(const Inputs& inputs)
 {
     // frame 'TankerCarriedNED'
-    worldc::ned_frame_at(inputs.TankerCarriedNED.position, edge_TankerCarriedNED_.p, edge_TankerCarriedNED_.R);  // position, then north, east, down there
+    worldc::ned_frame_at(inputs.TankerCarriedNED.position, p_ECEF_TankerCarriedNED_, R_ECEF_TankerCarriedNED_);  // position, then north, east, down there
     // frame 'TankerBody'
-    edge_TankerBody_.R = worldc::rotation_from_euler321(inputs.TankerBody.orientation);
+    R_TankerCarriedNED_TankerBody_ = worldc::rotation_from_euler321(inputs.TankerBody.orientation);
     // frame 'Drogue'
-    edge_Drogue_.p = worldc::to_vec3(inputs.Drogue.position);
+    p_HoseExit_Drogue_ = worldc::to_vec3(inputs.Drogue.position);
     // frame 'ReceiverCarriedNED'
-    worldc::ned_frame_at(inputs.ReceiverCarriedNED.position, edge_ReceiverCarriedNED_.p, edge_ReceiverCarriedNED_.R);  // position, then north, east, down there
+    worldc::ned_frame_at(inputs.ReceiverCarriedNED.position, p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverCarriedNED_);  // position, then north, east, down there
     // frame 'ReceiverBody'
-    edge_ReceiverBody_.R = worldc::rotation_from_euler321(inputs.ReceiverBody.orientation);
+    R_ReceiverCarriedNED_ReceiverBody_ = worldc::rotation_from_euler321(inputs.ReceiverBody.orientation);
     // shared compositions
-    pose_ECEF_ReceiverBody_ = edge_ReceiverCarriedNED_ * edge_ReceiverBody_;
-    pose_ECEF_ProbeTip_ = pose_ECEF_ReceiverBody_ * fixed_ReceiverBody_ProbeTip_;
-    pose_ECEF_TankerBody_ = edge_TankerCarriedNED_ * edge_TankerBody_;
-    pose_ECEF_HoseExit_ = pose_ECEF_TankerBody_ * fixed_TankerBody_HoseExit_;
-    pose_ECEF_Drogue_ = pose_ECEF_HoseExit_ * edge_Drogue_;
-    pose_ECEF_ReceiverHDU_ = pose_ECEF_ReceiverBody_ * fixed_ReceiverBody_ReceiverHDU_;
-    pose_TankerCarriedNED_TankerWake_ = edge_TankerBody_ * fixed_TankerBody_TankerWake_;
-    pose_ECEF_TankerWake_ = pose_ECEF_TankerBody_ * fixed_TankerBody_TankerWake_;
-    pose_TankerBody_Drogue_ = fixed_TankerBody_HoseExit_ * edge_Drogue_;
-    pose_ECEF_BowWave_ = pose_ECEF_ReceiverBody_ * fixed_ReceiverBody_BowWave_;
+    worldc::compose_rotations(R_ECEF_TankerCarriedNED_, R_TankerCarriedNED_TankerBody_, R_ECEF_TankerBody_);
+    p_TankerBody_Drogue_ = p_TankerBody_HoseExit_ + p_HoseExit_Drogue_;
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_Drogue_, p_ECEF_Drogue_);
+    worldc::compose_rotations(R_ECEF_ReceiverCarriedNED_, R_ReceiverCarriedNED_ReceiverBody_, R_ECEF_ReceiverBody_);
+    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ProbeTip_, p_ECEF_ProbeTip_);
+    worldc::compose_rotations(R_ECEF_ReceiverBody_, R_ReceiverBody_ReceiverHDU_, R_ECEF_ReceiverHDU_);
+    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ReceiverHDU_, p_ECEF_ReceiverHDU_);
+    worldc::compose_rotations(R_TankerCarriedNED_TankerBody_, R_TankerBody_TankerWake_, R_TankerCarriedNED_TankerWake_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_HoseExit_, p_ECEF_HoseExit_);
+    worldc::compose_rotations(R_ECEF_TankerBody_, R_TankerBody_TankerWake_, R_ECEF_TankerWake_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_TankerWake_, p_ECEF_TankerWake_);
+    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_BowWave_, p_ECEF_BowWave_);
     // relative poses of the queries
-    pose_Drogue_ProbeTip_ = worldc::relative(pose_ECEF_Drogue_, pose_ECEF_ProbeTip_);
-    pose_TankerBody_ReceiverBody_ = worldc::relative(pose_ECEF_TankerBody_, pose_ECEF_ReceiverBody_);
-    pose_ReceiverHDU_Drogue_ = worldc::relative(pose_ECEF_ReceiverHDU_, pose_ECEF_Drogue_);
-    pose_TankerWake_ProbeTip_ = worldc::relative(pose_ECEF_TankerWake_, pose_ECEF_ProbeTip_);
-    pose_TankerBody_ProbeTip_ = worldc::relative(pose_ECEF_TankerBody_, pose_ECEF_ProbeTip_);
-    pose_GustAxes_ProbeTip_ = worldc::relative(fixed_ECEF_GustAxes_, pose_ECEF_ProbeTip_);
-    pose_TankerWake_Drogue_ = worldc::relative(fixed_TankerBody_TankerWake_, pose_TankerBody_Drogue_);
-    pose_BowWave_Drogue_ = worldc::relative(pose_ECEF_BowWave_, pose_ECEF_Drogue_);
-    pose_TankerBody_BowWave_ = worldc::relative(pose_ECEF_TankerBody_, pose_ECEF_BowWave_);
-    pose_GustAxes_Drogue_ = worldc::relative(fixed_ECEF_GustAxes_, pose_ECEF_Drogue_);
-    pose_TankerBody_GustAxes_ = worldc::relative(pose_ECEF_TankerBody_, fixed_ECEF_GustAxes_);
-    pose_ReceiverBody_TankerWake_ = worldc::relative(pose_ECEF_ReceiverBody_, pose_ECEF_TankerWake_);
-    pose_ReceiverBody_GustAxes_ = worldc::relative(pose_ECEF_ReceiverBody_, fixed_ECEF_GustAxes_);
-    pose_BowWave_HoseExit_ = worldc::relative(pose_ECEF_BowWave_, pose_ECEF_HoseExit_);
-    pose_GustAxes_HoseExit_ = worldc::relative(fixed_ECEF_GustAxes_, pose_ECEF_HoseExit_);
-    pose_TankerWake_ReceiverAero_ = worldc::relative(pose_ECEF_TankerWake_, pose_ECEF_ReceiverBody_);
-    pose_TankerBody_ReceiverAero_ = worldc::relative(pose_ECEF_TankerBody_, pose_ECEF_ReceiverBody_);
-    pose_GustAxes_ReceiverAero_ = worldc::relative(fixed_ECEF_GustAxes_, pose_ECEF_ReceiverBody_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_Drogue_, p_ECEF_ProbeTip_, p_Drogue_ProbeTip_);
+    worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverBody_, R_TankerBody_ReceiverBody_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_, p_TankerBody_ReceiverBody_);
+    worldc::relative_position(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, p_ECEF_Drogue_, p_ReceiverHDU_Drogue_);
+    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ProbeTip_, p_TankerWake_ProbeTip_);
+    worldc::relative_rotation(R_ECEF_TankerWake_, R_ECEF_ReceiverBody_, R_TankerWake_ReceiverBody_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_, p_TankerBody_ProbeTip_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ProbeTip_, p_GustAxes_ProbeTip_);
+    worldc::relative_rotation(R_ECEF_GustAxes_, R_ECEF_ReceiverBody_, R_GustAxes_ReceiverBody_);
+    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_Drogue_, p_TankerWake_Drogue_);
+    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_Drogue_, p_BowWave_Drogue_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_Drogue_, p_GustAxes_Drogue_);
+    worldc::relative_rotation(R_ECEF_GustAxes_, R_ECEF_TankerBody_, R_GustAxes_TankerBody_);
+    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_HoseExit_, p_BowWave_HoseExit_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_HoseExit_, p_GustAxes_HoseExit_);
+    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ReceiverCarriedNED_, p_TankerWake_ReceiverAero_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ReceiverCarriedNED_, p_GustAxes_ReceiverAero_);
     // twists along the twist tree
-    twist_ECEF_ReceiverBody_ = worldc::Twist(pose_ECEF_ReceiverBody_.R * worldc::to_vec3(inputs.ReceiverBody.angular_velocity), pose_ECEF_ReceiverBody_.R * worldc::to_vec3(inputs.ReceiverBody.velocity));
-    twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, pose_ECEF_ProbeTip_.p, worldc::Twist());
-    twist_ECEF_TankerBody_ = worldc::Twist(pose_ECEF_TankerBody_.R * worldc::to_vec3(inputs.TankerBody.angular_velocity), pose_ECEF_TankerBody_.R * worldc::to_vec3(inputs.TankerBody.velocity));
-    twist_ECEF_HoseExit_ = worldc::chain_twist(twist_ECEF_TankerBody_, pose_ECEF_TankerBody_.p, pose_ECEF_HoseExit_.p, worldc::Twist());
-    twist_ECEF_Drogue_ = worldc::chain_twist(twist_ECEF_HoseExit_, pose_ECEF_HoseExit_.p, pose_ECEF_Drogue_.p, worldc::Twist(worldc::Vec3::Zero(), pose_ECEF_HoseExit_.R * worldc::to_vec3(inputs.Drogue.velocity)));
-    twist_ECEF_TankerCarriedNED_ = worldc::Twist(edge_TankerCarriedNED_.R * worldc::transport_rate_ned(inputs.TankerCarriedNED.position.latitude, inputs.TankerCarriedNED.position.height, worldc::to_vec3(inputs.TankerCarriedNED.velocity)), edge_TankerCarriedNED_.R * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
-    twist_ECEF_ReceiverHDU_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, pose_ECEF_ReceiverHDU_.p, worldc::Twist());
-    twist_ECEF_ReceiverAero_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, pose_ECEF_ReceiverBody_.p, pose_ECEF_ReceiverBody_.p, worldc::Twist());
+    twist_ECEF_ReceiverBody_ = worldc::Twist(R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.angular_velocity), R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.velocity));
+    twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ProbeTip_, worldc::Twist());
+    twist_ECEF_TankerBody_ = worldc::Twist(R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.angular_velocity), R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity));
+    twist_ECEF_HoseExit_ = worldc::chain_twist(twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_HoseExit_, worldc::Twist());
+    twist_ECEF_Drogue_ = worldc::chain_twist(twist_ECEF_HoseExit_, p_ECEF_HoseExit_, p_ECEF_Drogue_, worldc::Twist(worldc::Vec3::Zero(), R_ECEF_TankerBody_ * worldc::to_vec3(inputs.Drogue.velocity)));
+    twist_ECEF_TankerCarriedNED_ = worldc::Twist(R_ECEF_TankerCarriedNED_ * worldc::transport_rate_ned(inputs.TankerCarriedNED.position.latitude, inputs.TankerCarriedNED.position.height, worldc::to_vec3(inputs.TankerCarriedNED.velocity)), R_ECEF_TankerCarriedNED_ * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
+    twist_ECEF_ReceiverHDU_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverHDU_, worldc::Twist());
+    twist_ECEF_ReceiverAero_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverCarriedNED_, worldc::Twist());
     // wind 'TankerVortices'
     wind_TankerVortices_.set(worldc::wind::initial_circulation(120000.0, worldc::wind::standard_gravity, 0.55, inputs.TankerVortices.airspeed, 39.9), worldc::wind::vortex_spacing(39.9), 1.5);
     // wind 'ReceiverBowWave'
@@ -273,13 +278,13 @@ void View::step(const Inputs& inputs)
     for (std::size_t i = 0; i < 60; ++i) {
         const worldc::Vec3& p = aero_ReceiverAero_.strip(i).control_point;
         worldc::Vec3 w = worldc::Vec3::Zero();
-        w += pose_TankerWake_ReceiverAero_.R.transpose() * wind_TankerVortices_.at(pose_TankerWake_ReceiverAero_.apply(p));  // wind 'TankerVortices'
-        w += pose_BowWave_ReceiverAero_.R.transpose() * wind_ReceiverBowWave_.at(pose_BowWave_ReceiverAero_.apply(p));  // wind 'ReceiverBowWave'
-        w += pose_TankerBody_ReceiverAero_.R.transpose() * wind_Turbulence_.at(pose_TankerBody_ReceiverAero_.apply(p));  // wind 'Turbulence'
-        w += pose_GustAxes_ReceiverAero_.R.transpose() * wind_VerticalGust_.at(pose_GustAxes_ReceiverAero_.apply(p));  // wind 'VerticalGust'
+        w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(R_TankerWake_ReceiverBody_ * p + p_TankerWake_ReceiverAero_);  // wind 'TankerVortices'
+        w += wind_ReceiverBowWave_.at(p_BowWave_ReceiverAero_ + p);  // wind 'ReceiverBowWave'
+        w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(R_TankerBody_ReceiverBody_ * p + p_TankerBody_ReceiverBody_);  // wind 'Turbulence'
+        w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(R_GustAxes_ReceiverBody_ * p + p_GustAxes_ReceiverAero_);  // wind 'VerticalGust'
         aero_wind_ReceiverAero_[i] = w;
     }
-    aero_ReceiverAero_.step(aero_wind_ReceiverAero_, twist_ECEF_ReceiverAero_.rotated(pose_ECEF_ReceiverBody_.R.transpose()), 0.55);
+    aero_ReceiverAero_.step(aero_wind_ReceiverAero_, twist_ECEF_ReceiverAero_.rotated(R_ECEF_ReceiverBody_.transpose()), 0.55);
 }
 
 World::World()

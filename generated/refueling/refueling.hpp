@@ -186,55 +186,62 @@ private:
     void step(const Inputs& inputs);  // all updates, parents first; inputs already validated
 
     // Constant poses, folded once at construction.
-    worldc::Transform fixed_ReceiverBody_ProbeTip_;  // pose of 'ProbeTip' relative to 'ReceiverBody' (constant)
-    worldc::Transform fixed_TankerBody_HoseExit_;  // pose of 'HoseExit' relative to 'TankerBody' (constant)
-    worldc::Transform fixed_ReceiverBody_ReceiverHDU_;  // pose of 'ReceiverHDU' relative to 'ReceiverBody' (constant)
-    worldc::Transform fixed_TankerBody_TankerWake_;  // pose of 'TankerWake' relative to 'TankerBody' (constant)
-    worldc::Transform fixed_ReceiverBody_BowWave_;  // pose of 'BowWave' relative to 'ReceiverBody' (constant)
-    worldc::Transform pose_BowWave_ProbeTip_;  // pose of 'ProbeTip' relative to 'BowWave', through 'ReceiverBody' (constant)
-    worldc::Transform fixed_ECEF_GustOrigin_;  // pose of 'GustOrigin' relative to 'ECEF' (constant)
-    worldc::Transform fixed_ECEF_GustAxes_;  // pose of 'GustAxes' relative to 'ECEF' (constant)
-    worldc::Transform pose_TankerWake_HoseExit_;  // pose of 'HoseExit' relative to 'TankerWake', through 'TankerBody' (constant)
-    worldc::Transform pose_BowWave_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'BowWave', through 'ReceiverBody' (constant)
+    worldc::Vec3 p_TankerBody_HoseExit_;  // position of O_HoseExit relative to O_TankerBody, in TankerBody axes (constant)
+    worldc::Vec3 p_ReceiverBody_ProbeTip_;  // position of O_ProbeTip relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Mat3 R_ReceiverBody_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ReceiverBody' (constant)
+    worldc::Vec3 p_ReceiverBody_ReceiverHDU_;  // position of O_ReceiverHDU relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Mat3 R_TankerBody_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerBody' (constant)
+    worldc::Vec3 p_TankerBody_TankerWake_;  // position of O_TankerWake relative to O_TankerBody, in TankerBody axes (constant)
+    worldc::Vec3 p_ReceiverBody_BowWave_;  // position of O_BowWave relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Vec3 p_BowWave_ProbeTip_;  // position of O_ProbeTip relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
+    worldc::Mat3 R_ECEF_GustOrigin_;  // orientation of 'GustOrigin' relative to 'ECEF' (constant)
+    worldc::Mat3 R_GustOrigin_GustAxes_;  // orientation of 'GustAxes' relative to 'GustOrigin' (constant)
+    worldc::Mat3 R_ECEF_GustAxes_;  // orientation of 'GustAxes' relative to 'ECEF' (constant)
+    worldc::Vec3 p_ECEF_GustOrigin_;  // position of O_GustOrigin relative to O_ECEF, in ECEF axes (constant)
+    worldc::Vec3 p_TankerWake_HoseExit_;  // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through 'TankerBody' (constant)
+    worldc::Vec3 p_BowWave_ReceiverAero_;  // position of O_ReceiverAero relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
 
     // Moving edges, one per moving frame.
-    worldc::Transform edge_TankerCarriedNED_;  // pose of 'TankerCarriedNED' relative to 'ECEF', updated each step
-    worldc::Transform edge_TankerBody_;  // pose of 'TankerBody' relative to 'TankerCarriedNED', updated each step
-    worldc::Transform edge_Drogue_;  // pose of 'Drogue' relative to 'HoseExit', updated each step
-    worldc::Transform edge_ReceiverCarriedNED_;  // pose of 'ReceiverCarriedNED' relative to 'ECEF', updated each step
-    worldc::Transform edge_ReceiverBody_;  // pose of 'ReceiverBody' relative to 'ReceiverCarriedNED', updated each step
+    worldc::Vec3 p_ECEF_TankerCarriedNED_;  // position of O_TankerCarriedNED relative to O_ECEF, in ECEF axes, updated each step
+    worldc::Mat3 R_ECEF_TankerCarriedNED_;  // orientation of 'TankerCarriedNED' relative to 'ECEF', updated each step
+    worldc::Mat3 R_TankerCarriedNED_TankerBody_;  // orientation of 'TankerBody' relative to 'TankerCarriedNED', updated each step
+    worldc::Vec3 p_HoseExit_Drogue_;  // position of O_Drogue relative to O_HoseExit, in HoseExit axes, updated each step
+    worldc::Vec3 p_ECEF_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_ECEF, in ECEF axes, updated each step
+    worldc::Mat3 R_ECEF_ReceiverCarriedNED_;  // orientation of 'ReceiverCarriedNED' relative to 'ECEF', updated each step
+    worldc::Mat3 R_ReceiverCarriedNED_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'ReceiverCarriedNED', updated each step
 
     // Compositions shared by the queries, each computed once per step.
-    worldc::Transform pose_ECEF_ReceiverBody_;  // pose of 'ReceiverBody' relative to 'ECEF'
-    worldc::Transform pose_ECEF_ProbeTip_;  // pose of 'ProbeTip' relative to 'ECEF'
-    worldc::Transform pose_ECEF_TankerBody_;  // pose of 'TankerBody' relative to 'ECEF'
-    worldc::Transform pose_ECEF_HoseExit_;  // pose of 'HoseExit' relative to 'ECEF'
-    worldc::Transform pose_ECEF_Drogue_;  // pose of 'Drogue' relative to 'ECEF'
-    worldc::Transform pose_ECEF_ReceiverHDU_;  // pose of 'ReceiverHDU' relative to 'ECEF'
-    worldc::Transform pose_TankerCarriedNED_TankerWake_;  // pose of 'TankerWake' relative to 'TankerCarriedNED'
-    worldc::Transform pose_ECEF_TankerWake_;  // pose of 'TankerWake' relative to 'ECEF'
-    worldc::Transform pose_TankerBody_Drogue_;  // pose of 'Drogue' relative to 'TankerBody'
-    worldc::Transform pose_ECEF_BowWave_;  // pose of 'BowWave' relative to 'ECEF'
+    worldc::Mat3 R_ECEF_TankerBody_;  // orientation of 'TankerBody' relative to 'ECEF'
+    worldc::Vec3 p_TankerBody_Drogue_;  // position of O_Drogue relative to O_TankerBody, in TankerBody axes
+    worldc::Vec3 p_ECEF_Drogue_;  // position of O_Drogue relative to O_ECEF, in ECEF axes
+    worldc::Mat3 R_ECEF_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'ECEF'
+    worldc::Vec3 p_ECEF_ProbeTip_;  // position of O_ProbeTip relative to O_ECEF, in ECEF axes
+    worldc::Mat3 R_ECEF_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ECEF'
+    worldc::Vec3 p_ECEF_ReceiverHDU_;  // position of O_ReceiverHDU relative to O_ECEF, in ECEF axes
+    worldc::Mat3 R_TankerCarriedNED_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerCarriedNED'
+    worldc::Vec3 p_ECEF_HoseExit_;  // position of O_HoseExit relative to O_ECEF, in ECEF axes
+    worldc::Mat3 R_ECEF_TankerWake_;  // orientation of 'TankerWake' relative to 'ECEF'
+    worldc::Vec3 p_ECEF_TankerWake_;  // position of O_TankerWake relative to O_ECEF, in ECEF axes
+    worldc::Vec3 p_ECEF_BowWave_;  // position of O_BowWave relative to O_ECEF, in ECEF axes
 
     // Relative poses of the queries.
-    worldc::Transform pose_Drogue_ProbeTip_;  // pose of 'ProbeTip' relative to 'Drogue', through 'ECEF'
-    worldc::Transform pose_TankerBody_ReceiverBody_;  // pose of 'ReceiverBody' relative to 'TankerBody', through 'ECEF'
-    worldc::Transform pose_ReceiverHDU_Drogue_;  // pose of 'Drogue' relative to 'ReceiverHDU', through 'ECEF'
-    worldc::Transform pose_TankerWake_ProbeTip_;  // pose of 'ProbeTip' relative to 'TankerWake', through 'ECEF'
-    worldc::Transform pose_TankerBody_ProbeTip_;  // pose of 'ProbeTip' relative to 'TankerBody', through 'ECEF'
-    worldc::Transform pose_GustAxes_ProbeTip_;  // pose of 'ProbeTip' relative to 'GustAxes', through 'ECEF'
-    worldc::Transform pose_TankerWake_Drogue_;  // pose of 'Drogue' relative to 'TankerWake', through 'TankerBody'
-    worldc::Transform pose_BowWave_Drogue_;  // pose of 'Drogue' relative to 'BowWave', through 'ECEF'
-    worldc::Transform pose_TankerBody_BowWave_;  // pose of 'BowWave' relative to 'TankerBody', through 'ECEF'
-    worldc::Transform pose_GustAxes_Drogue_;  // pose of 'Drogue' relative to 'GustAxes', through 'ECEF'
-    worldc::Transform pose_TankerBody_GustAxes_;  // pose of 'GustAxes' relative to 'TankerBody', through 'ECEF'
-    worldc::Transform pose_ReceiverBody_TankerWake_;  // pose of 'TankerWake' relative to 'ReceiverBody', through 'ECEF'
-    worldc::Transform pose_ReceiverBody_GustAxes_;  // pose of 'GustAxes' relative to 'ReceiverBody', through 'ECEF'
-    worldc::Transform pose_BowWave_HoseExit_;  // pose of 'HoseExit' relative to 'BowWave', through 'ECEF'
-    worldc::Transform pose_GustAxes_HoseExit_;  // pose of 'HoseExit' relative to 'GustAxes', through 'ECEF'
-    worldc::Transform pose_TankerWake_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'TankerWake', through 'ECEF'
-    worldc::Transform pose_TankerBody_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'TankerBody', through 'ECEF'
-    worldc::Transform pose_GustAxes_ReceiverAero_;  // pose of 'ReceiverAero' relative to 'GustAxes', through 'ECEF'
+    worldc::Vec3 p_Drogue_ProbeTip_;  // position of O_ProbeTip relative to O_Drogue, in Drogue axes, through 'ECEF'
+    worldc::Mat3 R_TankerBody_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerBody'
+    worldc::Vec3 p_TankerBody_ReceiverBody_;  // position of O_ReceiverBody relative to O_TankerBody, in TankerBody axes, through 'ECEF'
+    worldc::Vec3 p_ReceiverHDU_Drogue_;  // position of O_Drogue relative to O_ReceiverHDU, in ReceiverHDU axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_ProbeTip_;  // position of O_ProbeTip relative to O_TankerWake, in TankerWake axes, through 'ECEF'
+    worldc::Mat3 R_TankerWake_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerWake'
+    worldc::Vec3 p_TankerBody_ProbeTip_;  // position of O_ProbeTip relative to O_TankerBody, in TankerBody axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_ProbeTip_;  // position of O_ProbeTip relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Mat3 R_GustAxes_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'GustAxes'
+    worldc::Vec3 p_TankerWake_Drogue_;  // position of O_Drogue relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
+    worldc::Vec3 p_BowWave_Drogue_;  // position of O_Drogue relative to O_BowWave, in BowWave axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_Drogue_;  // position of O_Drogue relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Mat3 R_GustAxes_TankerBody_;  // orientation of 'TankerBody' relative to 'GustAxes'
+    worldc::Vec3 p_BowWave_HoseExit_;  // position of O_HoseExit relative to O_BowWave, in BowWave axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_HoseExit_;  // position of O_HoseExit relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_ReceiverAero_;  // position of O_ReceiverAero relative to O_TankerWake, in TankerWake axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_ReceiverAero_;  // position of O_ReceiverAero relative to O_GustAxes, in GustAxes axes, through 'ECEF'
 
     // Wind fields, each written in its frame's local coordinates.
     worldc::wind::VortexPair wind_TankerVortices_;  // wind 'TankerVortices' (vortex_pair), in 'TankerWake'

@@ -52,10 +52,12 @@ Inputs::Inputs()
 
 View::View()
 {
-    fixed_Airfield_Runway_ = worldc::Transform(worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0)), worldc::Vec3(120.0, -40.0, 0.0));
-    fixed_Body_GimbalBase_ = worldc::Transform(worldc::Mat3::Identity(), worldc::Vec3(0.3, 0.0, 0.15));
-    fixed_GimbalYaw_Camera_ = worldc::Transform(worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5)), worldc::Vec3(0.04, 0.0, 0.02));
-    fixed_Body_Antenna_ = worldc::Transform(worldc::Mat3::Identity(), worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1)));
+    R_GimbalYaw_Camera_ = worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5));
+    p_Body_GimbalBase_ = worldc::Vec3(0.3, 0.0, 0.15);
+    p_GimbalYaw_Camera_ = worldc::Vec3(0.04, 0.0, 0.02);
+    p_Airfield_Runway_ = worldc::Vec3(120.0, -40.0, 0.0);
+    R_Airfield_Runway_ = worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0));
+    p_Body_Antenna_ = worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1));
     point_camera_twist_ = worldc::Vec3(0.0, 0.0, 100.0);
     wind_SurfaceWind_.set(6.0, 0.6096, 3.490658503988659);
     wind_TerrainFlow_.set(grid_TerrainFlow, 4, 3, 2, worldc::Vec3(-300.0, -200.0, -120.0), worldc::Vec3(200.0, 200.0, 120.0));
@@ -63,109 +65,112 @@ View::View()
 
 target_in_camera_type View::target_in_camera() const
 {
-    return worldc::Position<frame::Target, frame::Camera, frame::Camera>(pose_Camera_Target_.p);
+    return worldc::Position<frame::Target, frame::Camera, frame::Camera>(p_Camera_Target_);
 }
 
 camera_pose_type View::camera_pose() const
 {
-    return worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield>(worldc::Position<frame::Camera, frame::Airfield, frame::Airfield>(pose_Airfield_Camera_.p), worldc::Orientation<frame::Camera, frame::Airfield>(pose_Airfield_Camera_.R));
+    return worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield>(worldc::Position<frame::Camera, frame::Airfield, frame::Airfield>(p_Airfield_Camera_), worldc::Orientation<frame::Camera, frame::Airfield>(R_Airfield_Camera_));
 }
 
 uav_from_runway_type View::uav_from_runway() const
 {
-    return worldc::Position<frame::Body, frame::Runway, frame::Runway>(pose_Runway_Body_.p);
+    return worldc::Position<frame::Body, frame::Runway, frame::Runway>(p_Runway_Body_);
 }
 
 antenna_in_body_type View::antenna_in_body() const
 {
-    return worldc::Position<frame::Antenna, frame::Body, frame::Body>(fixed_Body_Antenna_.p);
+    return worldc::Position<frame::Antenna, frame::Body, frame::Body>(p_Body_Antenna_);
 }
 
 ray_in_runway_type View::ray_in_runway(const worldc::Point<frame::Camera>& at) const
 {
-    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(fixed_Airfield_Runway_.R * pose_Runway_Camera_.apply(at.xyz()));
+    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(R_Airfield_Runway_ * (R_Camera_Runway_.transpose() * at.xyz() + p_Runway_Camera_));
 }
 
 camera_attitude_type View::camera_attitude() const
 {
-    return worldc::Orientation<frame::Camera, frame::Body>(pose_Body_Camera_.R);
+    return worldc::Orientation<frame::Camera, frame::Body>(R_Body_Camera_);
 }
 
 camera_rate_type View::camera_rate() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, pose_Airfield_Camera_.p, worldc::Twist(), worldc::Vec3::Zero(), pose_Airfield_Camera_.p);
-    return worldc::AngularVelocity<frame::Camera, frame::Airfield, frame::Camera>(pose_Airfield_Camera_.R.transpose() * t.angular);
+    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), p_Airfield_Camera_);
+    return worldc::AngularVelocity<frame::Camera, frame::Airfield, frame::Camera>(R_Airfield_Camera_.transpose() * t.angular);
 }
 
 target_motion_type View::target_motion() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Target_, pose_Airfield_Target_.p, twist_Airfield_Camera_, pose_Airfield_Camera_.p, pose_Airfield_Target_.p);
-    return worldc::Velocity<frame::Target, frame::Camera, frame::Camera>(pose_Airfield_Camera_.R.transpose() * t.linear);
+    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Target_, p_Airfield_Target_, twist_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_);
+    return worldc::Velocity<frame::Target, frame::Camera, frame::Camera>(R_Airfield_Camera_.transpose() * t.linear);
 }
 
 camera_twist_type View::camera_twist() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, pose_Airfield_Camera_.p, worldc::Twist(), worldc::Vec3::Zero(), pose_Airfield_Camera_.apply(point_camera_twist_));
+    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), R_Airfield_Camera_ * point_camera_twist_ + p_Airfield_Camera_);
     return worldc::TwistOf<frame::Camera, frame::Airfield, worldc::PointOf<frame::Camera>, frame::Airfield>(t);
 }
 
 gimbal_load_type View::gimbal_load(const worldc::WrenchAt<worldc::PointOf<frame::Camera>, frame::Camera>& wrench, const worldc::Point<frame::Camera>& at) const
 {
-    return worldc::WrenchAt<frame::Body, frame::Body>(wrench.value().moved_by(at.xyz()).transformed(pose_Body_Camera_));
+    return worldc::WrenchAt<frame::Body, frame::Body>(wrench.value().moved_by(at.xyz()).rotated(R_Body_Camera_).moved_by(p_Body_Camera_));
 }
 
 wind_at_camera_type View::wind_at_camera() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += wind_SurfaceWind_.at(pose_Airfield_Camera_.p);  // wind 'SurfaceWind'
-    w += fixed_Airfield_Runway_.R * wind_TerrainFlow_.at(pose_Runway_Camera_.p);  // wind 'TerrainFlow'
-    w += wind_Breeze_.at(pose_Airfield_Camera_.p);  // wind 'Breeze'
+    w += wind_SurfaceWind_.at(p_Airfield_Camera_);  // wind 'SurfaceWind'
+    w += R_Airfield_Runway_ * wind_TerrainFlow_.at(p_Runway_Camera_);  // wind 'TerrainFlow'
+    w += wind_Breeze_.at(p_Airfield_Camera_);  // wind 'Breeze'
     return worldc::WindAt<frame::Camera, frame::Airfield>(w);
 }
 
 camera_airflow_type View::camera_airflow() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += pose_Airfield_Camera_.R.transpose() * wind_SurfaceWind_.at(pose_Airfield_Camera_.p);  // wind 'SurfaceWind'
-    w += pose_Runway_Camera_.R.transpose() * wind_TerrainFlow_.at(pose_Runway_Camera_.p);  // wind 'TerrainFlow'
-    w += pose_Airfield_Camera_.R.transpose() * wind_Breeze_.at(pose_Airfield_Camera_.p);  // wind 'Breeze'
-    w -= pose_Airfield_Camera_.R.transpose() * worldc::relative_twist(twist_Airfield_Camera_, pose_Airfield_Camera_.p, worldc::Twist(), worldc::Vec3::Zero(), pose_Airfield_Camera_.p).linear;  // minus the point's velocity relative to 'Airfield'
+    w += R_Airfield_Camera_.transpose() * wind_SurfaceWind_.at(p_Airfield_Camera_);  // wind 'SurfaceWind'
+    w += R_Camera_Runway_ * wind_TerrainFlow_.at(p_Runway_Camera_);  // wind 'TerrainFlow'
+    w += R_Airfield_Camera_.transpose() * wind_Breeze_.at(p_Airfield_Camera_);  // wind 'Breeze'
+    w -= R_Airfield_Camera_.transpose() * worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), p_Airfield_Camera_).linear;  // minus the point's velocity relative to 'Airfield'
     return worldc::RelativeWindAt<frame::Camera, frame::Camera>(w);
 }
 
 terrain_at_body_type View::terrain_at_body() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += pose_Runway_Body_.R.transpose() * wind_TerrainFlow_.at(pose_Runway_Body_.p);  // wind 'TerrainFlow'
+    w += R_Runway_Body_.transpose() * wind_TerrainFlow_.at(p_Runway_Body_);  // wind 'TerrainFlow'
     return worldc::WindAt<frame::Body, frame::Body>(w);
 }
 
 void View::step(const Inputs& inputs)
 {
     // frame 'Body'
-    edge_Body_.p = worldc::to_vec3(inputs.Body.position);
-    edge_Body_.R = worldc::rotation_from_quaternion(worldc::normalized(inputs.Body.orientation));
+    p_Airfield_Body_ = worldc::to_vec3(inputs.Body.position);
+    R_Airfield_Body_ = worldc::rotation_from_quaternion(worldc::normalized(inputs.Body.orientation));
     // frame 'GimbalYaw'
-    edge_GimbalYaw_.R = worldc::rotation_from_euler321(inputs.GimbalYaw.orientation);
+    R_GimbalBase_GimbalYaw_ = worldc::rotation_from_euler321(inputs.GimbalYaw.orientation);
     // frame 'Target'
-    edge_Target_.p = worldc::cartesian_from_spherical(inputs.Target.position);
+    p_Runway_Target_ = worldc::cartesian_from_spherical(inputs.Target.position);
     // shared compositions
-    pose_Airfield_Target_ = fixed_Airfield_Runway_ * edge_Target_;
-    pose_Airfield_GimbalBase_ = edge_Body_ * fixed_Body_GimbalBase_;
-    pose_Airfield_GimbalYaw_ = pose_Airfield_GimbalBase_ * edge_GimbalYaw_;
-    pose_Airfield_Camera_ = pose_Airfield_GimbalYaw_ * fixed_GimbalYaw_Camera_;
-    pose_Body_GimbalYaw_ = fixed_Body_GimbalBase_ * edge_GimbalYaw_;
-    pose_Body_Camera_ = pose_Body_GimbalYaw_ * fixed_GimbalYaw_Camera_;
+    worldc::compose_rotations(R_Airfield_Body_, R_GimbalBase_GimbalYaw_, R_Airfield_GimbalYaw_);
+    worldc::compose_rotations(R_Airfield_GimbalYaw_, R_GimbalYaw_Camera_, R_Airfield_Camera_);
+    worldc::compose_positions(p_Airfield_Body_, R_Airfield_Body_, p_Body_GimbalBase_, p_Airfield_GimbalBase_);
+    worldc::compose_positions(p_Airfield_GimbalBase_, R_Airfield_GimbalYaw_, p_GimbalYaw_Camera_, p_Airfield_Camera_);
+    worldc::compose_positions(p_Airfield_Runway_, R_Airfield_Runway_, p_Runway_Target_, p_Airfield_Target_);
+    worldc::compose_rotations(R_GimbalBase_GimbalYaw_, R_GimbalYaw_Camera_, R_Body_Camera_);
+    worldc::compose_positions(p_Body_GimbalBase_, R_GimbalBase_GimbalYaw_, p_GimbalYaw_Camera_, p_Body_Camera_);
     // relative poses of the queries
-    pose_Camera_Target_ = worldc::relative(pose_Airfield_Camera_, pose_Airfield_Target_);
-    pose_Runway_Body_ = worldc::relative(fixed_Airfield_Runway_, edge_Body_);
-    pose_Runway_Camera_ = worldc::relative(fixed_Airfield_Runway_, pose_Airfield_Camera_);
+    worldc::relative_position(R_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_, p_Camera_Target_);
+    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Body_, p_Runway_Body_);
+    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Camera_, p_Runway_Camera_);
+    worldc::relative_rotation(R_Airfield_Camera_, R_Airfield_Runway_, R_Camera_Runway_);
+    worldc::relative_rotation(R_Airfield_Runway_, R_Airfield_Body_, R_Runway_Body_);
     // twists along the twist tree
-    twist_Airfield_Body_ = worldc::Twist(edge_Body_.R * worldc::to_vec3(inputs.Body.angular_velocity), worldc::to_vec3(inputs.Body.velocity));
-    twist_Airfield_GimbalBase_ = worldc::chain_twist(twist_Airfield_Body_, edge_Body_.p, pose_Airfield_GimbalBase_.p, worldc::Twist());
-    twist_Airfield_GimbalYaw_ = worldc::chain_twist(twist_Airfield_GimbalBase_, pose_Airfield_GimbalBase_.p, pose_Airfield_GimbalYaw_.p, worldc::Twist(pose_Airfield_GimbalYaw_.R * worldc::to_vec3(inputs.GimbalYaw.angular_velocity), worldc::Vec3::Zero()));
-    twist_Airfield_Camera_ = worldc::chain_twist(twist_Airfield_GimbalYaw_, pose_Airfield_GimbalYaw_.p, pose_Airfield_Camera_.p, worldc::Twist());
-    twist_Airfield_Target_ = worldc::Twist(worldc::Vec3::Zero(), fixed_Airfield_Runway_.R * worldc::to_vec3(inputs.Target.velocity));
+    twist_Airfield_Body_ = worldc::Twist(R_Airfield_Body_ * worldc::to_vec3(inputs.Body.angular_velocity), worldc::to_vec3(inputs.Body.velocity));
+    twist_Airfield_GimbalBase_ = worldc::chain_twist(twist_Airfield_Body_, p_Airfield_Body_, p_Airfield_GimbalBase_, worldc::Twist());
+    twist_Airfield_GimbalYaw_ = worldc::chain_twist(twist_Airfield_GimbalBase_, p_Airfield_GimbalBase_, p_Airfield_GimbalBase_, worldc::Twist(R_Airfield_GimbalYaw_ * worldc::to_vec3(inputs.GimbalYaw.angular_velocity), worldc::Vec3::Zero()));
+    twist_Airfield_Camera_ = worldc::chain_twist(twist_Airfield_GimbalYaw_, p_Airfield_GimbalBase_, p_Airfield_Camera_, worldc::Twist());
+    twist_Airfield_Target_ = worldc::Twist(worldc::Vec3::Zero(), R_Airfield_Runway_ * worldc::to_vec3(inputs.Target.velocity));
     // wind 'Breeze'
     wind_Breeze_.set(worldc::wind::wind_from(inputs.Breeze.speed, 4.71238898038469));
 }

@@ -5,16 +5,6 @@
 
 namespace worldc {
 
-Status::Status() : code_(ok), element_(""), field_("") {}
-
-bool Status::is_ok() const { return code_ == ok; }
-
-Status::Code Status::code() const { return code_; }
-
-const char* Status::element() const { return element_; }
-
-const char* Status::field() const { return field_; }
-
 const char* Status::what() const {
   switch (code_) {
     case ok:
@@ -38,40 +28,6 @@ void Status::fail(Code failure, const char* element_name, const char* field_name
   code_ = failure;
   element_ = element_name ? element_name : "";
   field_ = field_name ? field_name : "";
-}
-
-void Status::clear() {
-  code_ = ok;
-  element_ = "";
-  field_ = "";
-}
-
-bool check_finite(double v, const char* element, const char* field, Status& status) {
-  if (is_finite(v)) return true;
-  status.fail(Status::not_finite, element, field);
-  return false;
-}
-
-bool check_positive(double v, const char* element, const char* field, Status& status) {
-  if (!check_finite(v, element, field, status)) return false;
-  if (v > 0) return true;
-  status.fail(Status::not_positive, element, field);
-  return false;
-}
-
-bool check_nonnegative(double v, const char* element, const char* field, Status& status) {
-  if (!check_finite(v, element, field, status)) return false;
-  if (v >= 0) return true;
-  status.fail(Status::negative, element, field);
-  return false;
-}
-
-bool check_latitude(double latitude, const char* element, const char* field,
-                    Status& status) {
-  if (!check_finite(latitude, element, field, status)) return false;
-  if (std::fabs(latitude) <= 0.5 * pi) return true;
-  status.fail(Status::latitude_out_of_range, element, field);
-  return false;
 }
 
 bool check_unit_quaternion(const Quaternion& q, const char* element, const char* field,

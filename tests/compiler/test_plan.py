@@ -36,13 +36,15 @@ query d = orientation of F3 relative_to Mover
 
 def test_fixed_chains_fold_into_one_constant_per_path(tmp_path):
     plan = _plan(tmp_path, CHAIN)
-    constants = {m.name: a.value for m, a in zip(plan.constants, plan.constant_init)}
-    assert "fixed_Mover_F3_" in constants
-    # Per step, F3 relative to the root costs one product, however long the fixed chain below Mover.
-    updates = {a.target: a.value for a in plan.composite_updates}
-    assert updates["pose_RootFrame_F3_"] == "edge_Mover_ * fixed_Mover_F3_"
+    constants = {m.name: a.statement for m, a in zip(plan.constants, plan.constant_init)}
+    assert constants["p_Mover_F3_"] == "worldc::compose_positions(p_Mover_F1_, R_F1_F2_, p_F2_F3_, p_Mover_F3_)"
+    # Per step, F3 relative to the root costs one vector sum, however long the fixed chain below Mover
+    # (a pure translation): its orientation is the constant R_F1_F2_ itself.
+    updates = {a.target: a.statement for a in plan.composite_updates}
+    assert updates == {"p_RootFrame_F3_": "p_RootFrame_F3_ = p_RootFrame_Mover_ + p_Mover_F3_",
+                       "p_RootFrame_F2_": "p_RootFrame_F2_ = p_RootFrame_Mover_ + p_Mover_F1_"}
     # A query entirely inside a fixed chain is a constant: nothing per step.
-    assert all("F3" not in a.target for a in plan.query_updates if "Mover" in a.target)
+    assert all("Mover" not in a.target for a in plan.query_updates)
 
 
 def test_each_moving_edge_once_and_parents_first(tmp_path):
@@ -57,9 +59,61 @@ def test_shared_sub_paths_are_computed_once(tmp_path):
     values = [a.value for a in plan.composite_updates] + [a.value for a in plan.query_updates]
     assert len(values) == len(set(values))
     targets = [a.target for a in plan.composite_updates]
-    assert targets.count("pose_RootFrame_F3_") == 1
-    # Query c reuses the root-relative pose of F3 computed for query a.
-    assert any(a.value == "worldc::relative(edge_Other_, pose_RootFrame_F3_)" for a in plan.query_updates)
+    assert targets.count("p_RootFrame_F3_") == 1
+    # Query c reuses the root-relative position of F3 computed for query a.
+    assert [a.statement for a in plan.query_updates] == [
+        "worldc::rotate_back(R_RootFrame_Other_, p_RootFrame_F3_, p_Other_F3_)",
+        "worldc::relative_rotation(R_RootFrame_Other_, R_F1_F2_, R_Other_F2_)"]
+
+
+def test_pure_rotations_and_translations_share_parts(tmp_path):
+    plan = _plan(tmp_path, """world w
+frame Ned : RootFrame
+    position    cartesian input
+    orientation euler321 input
+frame Body : Ned
+    orientation euler321 input
+frame Hose : Body
+    position cartesian (-20, 8, 1) m
+frame Drogue : Hose
+    position cartesian input
+frame Probe : Ned
+    position cartesian (3, 0, 0) m
+query a = pose of Drogue relative_to Probe in Probe
+query b = orientation of Body relative_to Probe
+query c = position of Drogue relative_to RootFrame in RootFrame
+""")
+    steps = [a.statement for a in plan.composite_updates + plan.query_updates]
+    # Body's edge is a rotation: Body keeps Ned's origin. Hose and Drogue are translations: they keep
+    # Body's axes, so Drogue relative to Probe (which has Ned's axes) has Body's orientation, by no
+    # product at all; their offsets add up in Body's axes, rotated once for each top that asks.
+    assert steps == [
+        "p_Body_Drogue_ = p_Body_Hose_ + p_Hose_Drogue_",
+        "worldc::rotate(R_Ned_Body_, p_Body_Drogue_, p_Ned_Drogue_)",
+        "worldc::compose_rotations(R_RootFrame_Ned_, R_Ned_Body_, R_RootFrame_Body_)",
+        "worldc::compose_positions(p_RootFrame_Ned_, R_RootFrame_Body_, p_Body_Drogue_, p_RootFrame_Drogue_)",
+        "p_Probe_Drogue_ = p_Ned_Drogue_ - p_Ned_Probe_"]
+    assert [q.body for q in plan.queries][:2] == [
+        ("return worldc::Pose<frame::Drogue, frame::Probe, frame::Probe>(worldc::Position<frame::Drogue, frame::Probe, frame::Probe>("
+         "p_Probe_Drogue_), worldc::Orientation<frame::Drogue, frame::Probe>(R_Ned_Body_));",),
+        ("return worldc::Orientation<frame::Body, frame::Probe>(R_Ned_Body_);",)]
+
+
+def test_relative_rotations_between_the_same_axes_are_computed_once(tmp_path):
+    plan = _plan(tmp_path, """world w
+frame A : RootFrame
+    orientation euler321 input
+frame A1 : A
+    position cartesian (1, 0, 0) m
+frame B : RootFrame
+    orientation euler321 input
+frame B1 : B
+    position cartesian input
+query x = pose of B relative_to A in A
+query y = pose of B1 relative_to A1 in A1
+""")
+    rotations = [a.statement for a in plan.query_updates if "relative_rotation" in a.statement]
+    assert rotations == ["worldc::relative_rotation(R_RootFrame_A_, R_RootFrame_B_, R_A_B_)"]
 
 
 def test_path_goes_through_the_lowest_common_ancestor(tmp_path):
@@ -72,9 +126,11 @@ frame B : Top
     orientation euler321 input
 query q = pose of A relative_to B in B
 """)
-    # Top's own edge cancels out: the relative pose uses only A's and B's edges.
-    assert [a.value for a in plan.query_updates] == ["worldc::relative(edge_B_, edge_A_)"]
+    # Top's own edge cancels out: the relative pose uses only A's and B's edges; A's rotation relative
+    # to B is B's transposed, no member.
+    assert [a.statement for a in plan.query_updates] == ["worldc::rotate_back(R_Top_B_, p_Top_A_, p_B_A_)"]
     assert plan.composite_updates == ()
+    assert "R_Top_B_.transpose()" in plan.queries[0].body[0]
 
 
 def test_member_names_stay_unique_when_frame_names_collide(tmp_path):

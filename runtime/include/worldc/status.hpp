@@ -19,6 +19,8 @@
 
 #include <worldc/types.hpp>
 
+#include <cmath>
+
 namespace worldc {
 
 /// A quaternion q is accepted as a rotation when | |q| - 1 | <= this
@@ -37,17 +39,17 @@ public:
   };
 
   /// ok, element() = field() = "".
-  Status();
+  Status() : code_(ok), element_(""), field_("") {}
 
   /// code() == ok.
-  bool is_ok() const;
+  bool is_ok() const { return code_ == ok; }
 
   /// The code of the first failure, or ok.
-  Code code() const;
+  Code code() const { return code_; }
   /// The element (DSL name) of the first failure; "" when ok.
-  const char* element() const;
+  const char* element() const { return element_; }
   /// The field of the first failure; "" when ok.
-  const char* field() const;
+  const char* field() const { return field_; }
 
   /**
    * A fixed English phrase for code(), to follow "<element> field <field>":
@@ -64,7 +66,11 @@ public:
   void fail(Code failure, const char* element_name, const char* field_name);
 
   /// Back to ok.
-  void clear();
+  void clear() {
+    code_ = ok;
+    element_ = "";
+    field_ = "";
+  }
 
 private:
   Code code_;
@@ -83,15 +89,27 @@ private:
  **********************************************************************/
 inline bool is_finite(double v) { return v - v == 0; }
 
+// The checks below are inline, one comparison each on valid input (a world validates every input
+// field every step); recording a failure is the out-of-line Status::fail.
+
 /// True if v is finite; else records (not_finite, element, field) in status
 /// and returns false.
-bool check_finite(double v, const char* element, const char* field, Status& status);
+inline bool check_finite(double v, const char* element, const char* field, Status& status) {
+  if (is_finite(v)) return true;
+  status.fail(Status::not_finite, element, field);
+  return false;
+}
 
 /// True if latitude [rad] is finite and |latitude| <= pi/2 (pi as a double;
 /// 90 deg converted as 90 * (pi / 180) equals it exactly).  NaN or inf
 /// records not_finite, a finite value beyond records latitude_out_of_range.
-bool check_latitude(double latitude, const char* element, const char* field,
-                    Status& status);
+inline bool check_latitude(double latitude, const char* element, const char* field,
+                           Status& status) {
+  if (std::fabs(latitude) <= 0.5 * pi) return true;  // false for NaN
+  if (!check_finite(latitude, element, field, status)) return false;
+  status.fail(Status::latitude_out_of_range, element, field);
+  return false;
+}
 
 /// True if all components of q are finite and | |q| - 1 | <=
 /// quaternion_unit_tolerance.  A non-finite component records not_finite,
@@ -101,11 +119,21 @@ bool check_unit_quaternion(const Quaternion& q, const char* element, const char*
 
 /// True if v is finite and v > 0; NaN or inf records not_finite, v <= 0
 /// records not_positive.
-bool check_positive(double v, const char* element, const char* field, Status& status);
+inline bool check_positive(double v, const char* element, const char* field, Status& status) {
+  if (!check_finite(v, element, field, status)) return false;
+  if (v > 0) return true;
+  status.fail(Status::not_positive, element, field);
+  return false;
+}
 
 /// True if v is finite and v >= 0; NaN or inf records not_finite, v < 0
 /// records negative.
-bool check_nonnegative(double v, const char* element, const char* field, Status& status);
+inline bool check_nonnegative(double v, const char* element, const char* field, Status& status) {
+  if (!check_finite(v, element, field, status)) return false;
+  if (v >= 0) return true;
+  status.fail(Status::negative, element, field);
+  return false;
+}
 
 }  // namespace worldc
 
