@@ -1,12 +1,12 @@
 #!/bin/sh
 # Every benchmark of worldc, then docs/performance.md and docs/perf_*.png from their results.
 #
-#   bench/run.sh            about 10 minutes on 2 cores
+#   bench/run.sh            about 15 minutes on 2 cores
 #   bench/run.sh --full     the same, but g++ -O2 of the 10,000-frame world may take as long as it needs
 #
 # 1. installs what is missing (.ci/setup-debian; valgrind for the instruction counts);
 # 2. configures build/bench (Release, -O2, WORLDC_BUILD_BENCH=ON, no tests or examples) and builds
-#    refueling_bench and refueling_bench_lto;
+#    refueling_bench, refueling_bench_lto and wind_aero_bench;
 # 3. runs them: agreement and allocation checks, then 5 interleaved repetitions, JSON results in
 #    build/bench/results/;
 # 4. counts the instructions of 10,000 steps of each implementation with callgrind;
@@ -14,7 +14,7 @@
 # 6. bench/report.py writes docs/performance.md and the plots.
 set -eu
 cd "$(dirname "$0")/.."
-timeout=120  # the target for g++ -O2 of 10,000 frames: beyond it the compile is killed and recorded
+timeout=300  # CPU seconds after which g++ -O2 of one synthetic world is killed (the target is 120 at 10,000 frames)
 if [ "${1:-}" = "--full" ]; then timeout=0; fi
 start=$(date +%s)
 load_before=$(cut -d' ' -f1 /proc/loadavg)
@@ -38,7 +38,7 @@ mkdir -p "$results"
 echo "== configure and build ($build)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" \
   -DWORLDC_BUILD_TESTS=OFF -DWORLDC_BUILD_EXAMPLES=OFF -DWORLDC_BUILD_BENCH=ON >/dev/null
-cmake --build "$build" -j "$jobs" --target refueling_bench refueling_bench_lto >/dev/null
+cmake --build "$build" -j "$jobs" --target refueling_bench refueling_bench_lto wind_aero_bench >/dev/null
 
 bench=$build/bench/refueling_bench
 common="--benchmark_repetitions=5 --benchmark_min_time=0.2 --benchmark_enable_random_interleaving=true
@@ -50,6 +50,10 @@ echo "== refueling with link-time optimization (experiment)"
 # shellcheck disable=SC2086
 "$build/bench/refueling_bench_lto" $common --benchmark_filter='^refueling/(generated|eigen_expert|eigen_runtime)$' \
   --benchmark_out="$results/refueling_lto.json"
+
+echo "== wind fields and lifting-line stations"
+# shellcheck disable=SC2086
+"$build/bench/wind_aero_bench" $common --benchmark_out="$results/wind_aero.json" >/dev/null
 
 echo "== instruction counts (callgrind, 10,000 steps each)"
 for impl in generated eigen_expert eigen_runtime kdl tf2; do

@@ -7,7 +7,7 @@ size, OUT/N/ with the .world file, the generated code, the driver and the logs. 
   - `worldc build`: wall time and peak resident memory of the child process (os.wait4's rusage);
   - the in-process time of each compiler stage, with Python's cyclic garbage collector on (as worldc
     runs) and off (an experiment that shows what the collector costs; worldc itself is not changed);
-  - the size of the generated code (bytes, lines, Transform members, compositions per step);
+  - the size of the generated code (bytes, lines, pose members, compositions per step, split functions);
   - `g++ -std=c++98 -O2 -c` of the generated .cpp: wall and user time, peak memory, with a time limit;
   - per step (synchronize on inputs that change every step, then every query), from a driver that
     bench/synth.py writes for the world, compiled with -O2 and linked with the generated object.
@@ -170,8 +170,12 @@ def code_stats(cpp: Path, hpp: Path) -> dict:
     statements = [line for line in step.splitlines() if line.strip().endswith(";") and not re.match(r"\s*step_\d+_\(", line)]
     constructor = "\n".join(_bodies(text, r"View::View\(\)(?:\n    : [^\n]*)?") + _bodies(text, r"void View::construct_\d+_\(\)"))
     # Constant statements whose computation (the statement without the member it writes) repeats an earlier one's.
-    computed = [re.sub(r"\b\w+_\)?;$", "", line.strip()) for line in constructor.splitlines() if line.strip().endswith(";")]
-    computed = [re.sub(r"^\w+_ = ", "", c) for c in computed]
+    computed = []
+    for line in (line.strip() for line in constructor.splitlines()):
+        if re.match(r"\w+_ = ", line):
+            computed.append(line.split(" = ", 1)[1])  # an assignment: its value
+        elif re.match(r"worldc::\w+\(.*, \w+_\);$", line):
+            computed.append(line.rsplit(", ", 1)[0])  # an in-place call: without the member it writes
     return {
         "cpp_bytes": cpp.stat().st_size,
         "hpp_bytes": hpp.stat().st_size,
