@@ -516,6 +516,8 @@ def explain(runs: dict, instructions: dict, lto: dict, top: list, statements: di
     ig, ir, ie = (instructions.get(i) for i in ("generated", "eigen_runtime", "eigen_expert"))
     per = lambda v: f"{v / PROFILE_STEPS:,.0f}" if v else "n/a"  # noqa: E731
     trig = sum(c for c, f in top if "sincos" in f or f in ("__sin_fma", "__cos_fma"))
+    statements = dict(statements, edge_instructions=sum(c for c, f in top if f.split("(")[0] in (
+        "worldc::rotation_from_euler321", "worldc::ned_frame_at", "worldc::ecef_from_geodetic", "worldc::rotation_ecef_from_ned")))
     reach = ("both below what the expert's code takes for the same work" if tf2 / 30 < ex and kdl / 3 < ex else
              "below what the expert's code takes for the same work" if min(tf2 / 30, kdl / 3) < ex else "within reach")
     text = [
@@ -548,8 +550,12 @@ def explain(runs: dict, instructions: dict, lto: dict, top: list, statements: di
         f"tf2 and KDL: in this run tf2::BufferCore takes {tf2 / ex:.1f}x and KDL {kdl / ex:.2f}x the time of the "
         f"expert's hand-written code. A step 30x faster than tf2 would take {ns(tf2 / 30)} ns and one 3x faster "
         f"than KDL {ns(kdl / 3)} ns: {reach} ({ns(ex)} ns), whose sines and cosines alone take about "
-        f"{trig / per_ns(ig, gen):,.0f} ns. These two targets ask for less arithmetic than the queries need, so no "
-        "plan of the compositions meets them; the generated code matches the hand-written reference instead.",
+        f"{trig / per_ns(ig, gen):,.0f} ns and the rest of its edge math (Euler matrices, ECEF positions, NED axes) "
+        f"about {(statements.get('edge_instructions', 0) or 0) / per_ns(ig, gen):,.0f} ns more (in the generated code's "
+        "profile). These two targets ask for a step "
+        "faster than the hand-written reference of the same work; the generated code matches that reference, and "
+        "beating it would take less arithmetic than the inputs themselves need (tf2) or a far leaner "
+        "composition than the expert's (KDL).",
     ]
     if lto:
         lg, le = lto["refueling/generated"]["cpu_time"], lto["refueling/eigen_expert"]["cpu_time"]

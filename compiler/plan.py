@@ -322,6 +322,7 @@ class _Planner:
         self.regenerate = regenerate
         self.frames = {f.name: f for f in world.frames}
         self.parents = {f.name: f.pose_parent for f in world.frames}
+        self.moving = {f.name: f.moving for f in world.frames}
         self.depth: dict[str, int] = {ROOT: 0}
         for frame in self._tree_order():
             self.depth[frame.name] = self.depth[frame.pose_parent] + 1
@@ -430,7 +431,9 @@ class _Planner:
         key = (operation, *inputs)
         if operation and key in self.operations:
             return self.operations[key]
-        constant = all(part.constant for part in inputs)
+        constant = True
+        for part in inputs:
+            constant = constant and part.constant
 
         def make() -> str:
             for part in inputs:
@@ -526,10 +529,11 @@ class _Planner:
         # The moving frames on the path that have no memoized chain yet, deepest first.
         movers = []
         node = frame
-        while node != top and (top, node) not in self.chains:
-            if self.frames[node].moving:
+        chains, parents, moving = self.chains, self.parents, self.moving
+        while node != top and (top, node) not in chains:
+            if moving[node]:
                 movers.append(node)
-            node = self._parent(node)
+            node = parents[node]
         head = _IDENTITY if node == top else self.chains[(top, node)]
         base = node  # head is T(top, base)
         for mover in reversed(movers):
@@ -737,7 +741,7 @@ class _Planner:
         step += [[f"// wind '{w.name}'"] + list(w.per_step) for w in winds if w.per_step]
         step += [[f"// aero '{a.name}': the wind at each control point, then the lifting line in the full and the mean flow"]
                  + list(a.per_step) for a in aeros]
-        return Plan(
+        plan = Plan(
             world=self.world.name,
             namespace=self.world.name,
             source_path=self.source_path,
@@ -773,6 +777,12 @@ class _Planner:
             step_body=_body(step, "step", "inputs"),
             check_body=_body([[f"{c.call};"] for c in checks], "check", "inputs, status"),
         )
+        # The parts not read still hold closures that refer to this planner: drop the tables that hold
+        # them, so that reference counting frees it all now (worldc runs without the cyclic collector).
+        for table in (self.chains, self.fixed, self.relatives, self.literals, self.edge_poses, self.relative_rotations,
+                      self.operations):
+            table.clear()
+        return plan
 
     def _inputs(self, order: list[model.Frame]):
         groups: list[InputGroup] = []

@@ -91,4 +91,25 @@ TEST(Transform, DirectionsRotateButDoNotTranslate) {
   EXPECT_LE(((T.apply(x1) - T.apply(x2)) - T.R * (x1 - x2)).norm(), 1e-12);
 }
 
+TEST(Transform, PartsComposeAsWholeTransforms) {
+  // The in-place functions on rotations and positions that generated code calls agree with the
+  // Transform operations (written with Eigen products), for general and for partial poses.
+  std::mt19937_64 rng(23);
+  for (int k = 0; k < 100; ++k) {
+    const Transform A = random_transform(rng), B = random_transform(rng);
+    Mat3 R;
+    Vec3 p;
+    worldc::compose_rotations(A.R, B.R, R);
+    worldc::compose_positions(A.p, A.R, B.p, p);
+    expect_same(Transform(R, p), A * B, 1e-14);
+    worldc::rotate(A.R, B.p, p);  // A a pure rotation: A's origin is its parent's
+    EXPECT_LE((p - (Transform(A.R, Vec3::Zero()) * B).p).norm(), 1e-11);
+    worldc::relative_rotation(A.R, B.R, R);
+    worldc::relative_position(A.R, A.p, B.p, p);
+    expect_same(Transform(R, p), worldc::relative(A, B), 1e-14);
+    worldc::rotate_back(A.R, B.p, p);  // A's origin at l's
+    EXPECT_LE((p - A.R.transpose() * B.p).norm(), 1e-11);
+  }
+}
+
 }  // namespace

@@ -1,0 +1,79 @@
+"""Large worlds' generated code is split for g++ (function bodies into private member functions, the
+View's members into base classes); forced on the examples with tiny limits, the split code must compile
+as strict C++98 and compute exactly what the unsplit code computes."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import pytest
+
+from compiler import pipeline
+from compiler import plan as plan_module
+from conftest import run_cli
+
+
+@pytest.fixture
+def tiny_limits(monkeypatch):
+    monkeypatch.setattr(plan_module, "BODY_LIMIT", 5)
+    monkeypatch.setattr(plan_module, "BLOCK_MEMBERS", 4)
+    monkeypatch.setattr(plan_module._body, "__defaults__", (5,))
+
+
+def _inputs(example, path):
+    """Every input column of the world, a smooth valid value per step (unit quaternions, positive speeds)."""
+    code, out, err = run_cli("describe", str(example))
+    assert code == 0, err
+    columns = [line.split()[1] for line in out.splitlines() if line.startswith("input") and line.split()[1] != "t"]
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["t"] + columns)
+        for k in range(4):
+            t = 0.02 * k
+            row = [t]
+            for c in columns:
+                if c.endswith("orientation.w"):
+                    row.append(math.cos(0.1 * k))
+                elif c.endswith("orientation.x"):
+                    row.append(math.sin(0.1 * k))
+                elif c.endswith(("orientation.y", "orientation.z")):
+                    row.append(0.0)
+                elif c.endswith("latitude"):
+                    row.append(0.7 + 1e-5 * k)
+                elif c.endswith("longitude"):
+                    row.append(0.17 + 1e-5 * k)
+                elif c.endswith(("airspeed", "speed", "time_step", "density", "w20")):
+                    row.append(1.0 + k)
+                else:
+                    row.append(0.5 * k - 0.3)
+            writer.writerow(row)
+
+
+def test_tiny_limits_split_every_body_and_section(example, tiny_limits):
+    _, plan = pipeline.plan_world(str(example))
+    assert plan.step_body.parts and plan.constructor_body.parts and plan.check_body.parts
+    assert plan.member_blocks
+    # The parts hold every statement once, in order.
+    for body, statements in ((plan.step_body, None), (plan.check_body, [f"{c.call};" for c in plan.checks])):
+        lines = [line for part in body.parts for line in part.lines]
+        assert body.lines == tuple(f"{part.name}({'inputs' if body is plan.step_body else 'inputs, status'});" for part in body.parts)
+        if statements:
+            assert lines == statements
+    blocked = [m.name for b in plan.member_blocks for m in b.members]
+    assert len(blocked) == len(set(blocked))
+    assert all(len(b.members) <= 4 for b in plan.member_blocks)
+
+
+def test_split_code_computes_what_unsplit_code_computes(example, tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    inputs = tmp_path / "in.csv"
+    _inputs(example, inputs)
+    code, _, err = run_cli("run", str(example), "--inputs", str(inputs), "-o", str(tmp_path / "whole.csv"))
+    assert code == 0, err
+    monkeypatch.setattr(plan_module, "BODY_LIMIT", 5)
+    monkeypatch.setattr(plan_module, "BLOCK_MEMBERS", 4)
+    monkeypatch.setattr(plan_module._body, "__defaults__", (5,))
+    code, _, err = run_cli("run", str(example), "--inputs", str(inputs), "-o", str(tmp_path / "split.csv"))
+    assert code == 0, err  # `worldc run` compiles with g++ -std=c++98 -pedantic -Wall -Wextra -Werror
+    assert (tmp_path / "split.csv").read_text() == (tmp_path / "whole.csv").read_text()
