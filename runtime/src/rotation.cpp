@@ -2,6 +2,7 @@
 // and formulas: worldc/rotation.hpp.
 #include <worldc/rotation.hpp>
 #include <worldc/numeric.hpp>
+#include <worldc/sin_cos.hpp>
 
 #include <cmath>
 
@@ -15,9 +16,10 @@ const double gimbal_lock_cos_pitch = 1e-15;
 }  // namespace
 
 Mat3 rotation_from_euler321(const Euler321& e) {
-  const double cy = std::cos(e.yaw), sy = std::sin(e.yaw);
-  const double cp = std::cos(e.pitch), sp = std::sin(e.pitch);
-  const double cr = std::cos(e.roll), sr = std::sin(e.roll);
+  double cy, sy, cp, sp, cr, sr;
+  sin_cos(e.yaw, sy, cy);
+  sin_cos(e.pitch, sp, cp);
+  sin_cos(e.roll, sr, cr);
   Mat3 R;
   R(0, 0) = cy * cp;
   R(0, 1) = cy * sp * sr - sy * cr;
@@ -40,7 +42,8 @@ Euler321 euler321_from_rotation(const Mat3& R) {
     e.yaw = atan2_half_open(-R(0, 1), R(1, 1));
   } else {
     e.roll = atan2_half_open(R(2, 1), R(2, 2));
-    const double cr = std::cos(e.roll), sr = std::sin(e.roll);
+    double sr, cr;
+    sin_cos(e.roll, sr, cr);
     // Column 1 of M = R * Rx(roll)^T = Rz(yaw) * Ry(pitch): (-sin yaw, cos yaw, 0).
     const double m01 = R(0, 1) * cr - R(0, 2) * sr;
     const double m11 = R(1, 1) * cr - R(1, 2) * sr;
@@ -66,6 +69,9 @@ Mat3 rotation_from_quaternion(const Quaternion& q) {
   R(2, 2) = 1 - (xx + yy);
   return R;
 }
+
+void rotation_from_euler321(const Euler321& e, Mat3& R) { R = rotation_from_euler321(e); }
+void rotation_from_quaternion(const Quaternion& q, Mat3& R) { R = rotation_from_quaternion(q); }
 
 Quaternion quaternion_from_rotation(const Mat3& R) {
   const double trace = R(0, 0) + R(1, 1) + R(2, 2);
@@ -110,9 +116,10 @@ Quaternion quaternion_from_rotation(const Mat3& R) {
 }
 
 Quaternion quaternion_from_euler321(const Euler321& e) {
-  const double cy = std::cos(0.5 * e.yaw), sy = std::sin(0.5 * e.yaw);
-  const double cp = std::cos(0.5 * e.pitch), sp = std::sin(0.5 * e.pitch);
-  const double cr = std::cos(0.5 * e.roll), sr = std::sin(0.5 * e.roll);
+  double cy, sy, cp, sp, cr, sr;
+  sin_cos(0.5 * e.yaw, sy, cy);
+  sin_cos(0.5 * e.pitch, sp, cp);
+  sin_cos(0.5 * e.roll, sr, cr);
   Quaternion q;
   q.w = cy * cp * cr + sy * sp * sr;
   q.x = cy * cp * sr - sy * sp * cr;

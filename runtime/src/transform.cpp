@@ -74,4 +74,28 @@ void relative_position(const Mat3& R_l_b, const Vec3& p_l_b, const Vec3& p_l_a, 
   u[2] = u2;
 }
 
+void add_vectors(const Vec3& a, const Vec3& b, Vec3& sum) { sum = a + b; }
+void subtract_vectors(const Vec3& a, const Vec3& b, Vec3& difference) { difference = a - b; }
+void negate_vector(const Vec3& a, Vec3& minus) { minus = -a; }
+
+Vec3 rotate(const Mat3& R_a_b, const Vec3& v_b) {
+  Vec3 v_a;
+  rotate(R_a_b, v_b, v_a);
+  return v_a;
+}
+
+Vec3 rotate_back(const Mat3& R_a_b, const Vec3& v_a) {
+  Vec3 v_b;
+  rotate_back(R_a_b, v_a, v_b);
+  return v_b;
+}
+
+Vec3 transform_point(const Mat3& R_a_b, const Vec3& p_a_b, const Vec3& x_b) {
+  Vec3 x_a;
+  compose_positions(p_a_b, R_a_b, x_b, x_a);
+  return x_a;
+}
+
+Vec3 translate_point(const Vec3& p_a_b, const Vec3& x_b) { return p_a_b + x_b; }
+
 }  // namespace worldc

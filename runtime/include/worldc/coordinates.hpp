@@ -48,6 +48,12 @@ Spherical spherical_from_cartesian(const Vec3& v);
 /// (x, y, z) = (rho cos az, rho sin az, z) [m].
 Vec3 cartesian_from_cylindrical(const Cylindrical& c);
 
+// The same conversions (and to_vec3) written into their last argument, out of line: the form generated
+// code uses, for the reason given in transform.hpp ("Parts of poses, in place").
+void to_vec3(const Cartesian& c, Vec3& v);
+void cartesian_from_spherical(const Spherical& s, Vec3& v);
+void cartesian_from_cylindrical(const Cylindrical& c, Vec3& v);
+
 /// The cylindrical coordinates of v: radius = hypot(x, y) >= 0, azimuth =
 /// atan2(y, x) in (-pi, pi], z = z.  On the z axis azimuth = 0.
 Cylindrical cylindrical_from_cartesian(const Vec3& v);

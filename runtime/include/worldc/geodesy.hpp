@@ -107,6 +107,11 @@ Geodetic geodetic_from_ecef(const Vec3& p_ecef);
  **********************************************************************/
 Mat3 rotation_ecef_from_ned(double latitude, double longitude);
 
+// ecef_from_geodetic and rotation_ecef_from_ned written into their last argument, out of line: the form
+// generated code uses, for the reason given in transform.hpp ("Parts of poses, in place").
+void ecef_from_geodetic(const Geodetic& g, Vec3& p_ecef);
+void rotation_ecef_from_ned(double latitude, double longitude, Mat3& R_ecef_ned);
+
 /// Both ecef_from_geodetic(g) and rotation_ecef_from_ned(g.latitude, g.longitude), bit for bit, from
 /// one sine and cosine of each angle: the pose of a NED frame carried by a geodetic position.
 void ned_frame_at(const Geodetic& g, Vec3& p_ecef, Mat3& R_ecef_ned);

@@ -101,6 +101,11 @@ Euler321 euler321_from_rotation(const Mat3& R_parent_child);
  **********************************************************************/
 Mat3 rotation_from_quaternion(const Quaternion& q);
 
+// rotation_from_euler321 and rotation_from_quaternion written into their last argument, out of line:
+// the form generated code uses, for the reason given in transform.hpp ("Parts of poses, in place").
+void rotation_from_euler321(const Euler321& e, Mat3& R);
+void rotation_from_quaternion(const Quaternion& q, Mat3& R);
+
 /**
  * The unit quaternion of a rotation matrix R_parent_child (orthonormal,
  * det +1), by Shepperd's method: of 4w^2 = 1 + tr R, 4x^2 = 1 + 2R(0,0) - tr R,

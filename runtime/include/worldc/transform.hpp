@@ -61,6 +61,21 @@ void compose_positions(const Vec3& p_a_b, const Mat3& R_a_b, const Vec3& p_b_c, 
 /// frame b's, in b's axes, both given relative to a common frame l.
 void relative_position(const Mat3& R_l_b, const Vec3& p_l_b, const Vec3& p_l_a, Vec3& p_b_a);
 
+/// sum = a + b, difference = a - b, minus = -a: vectors in the same axes (these may alias).
+void add_vectors(const Vec3& a, const Vec3& b, Vec3& sum);
+void subtract_vectors(const Vec3& a, const Vec3& b, Vec3& difference);
+void negate_vector(const Vec3& a, Vec3& minus);
+
+// The same products returned, for the query functions of generated code (one per query: an inline
+// Eigen product in each would cost g++ -O2 several milliseconds per query of a large world).
+/// R_a_b v_b and R_a_b^T v_a.
+Vec3 rotate(const Mat3& R_a_b, const Vec3& v_b);
+Vec3 rotate_back(const Mat3& R_a_b, const Vec3& v_a);
+/// R_a_b x_b + p_a_b: the coordinates in a of a point given by its coordinates x_b in b.
+Vec3 transform_point(const Mat3& R_a_b, const Vec3& p_a_b, const Vec3& x_b);
+/// p_a_b + x_b: the same when b's axes are a's.
+Vec3 translate_point(const Vec3& p_a_b, const Vec3& x_b);
+
 // ---- Whole poses ---------------------------------------------------------------------------
 
 class Transform {
