@@ -14,7 +14,7 @@ import sys
 import traceback
 from pathlib import Path
 
-from . import emit, pipeline
+from . import emit, pipeline, plan_sources
 from .diagnostics import render
 
 EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_ENVIRONMENT, EXIT_INTERNAL = 0, 1, 2, 3, 70
@@ -42,8 +42,8 @@ def _report(result: pipeline.Result) -> bool:
     return not result.messages
 
 
-def _plan(path: str):
-    result, world_plan = pipeline.plan_world(path)
+def _plan(path: str, sources: int = 1):
+    result, world_plan = pipeline.plan_world(path, sources)
     if not _report(result) or world_plan is None:
         return None
     return world_plan
@@ -55,7 +55,7 @@ def command_check(args) -> int:
 
 
 def command_build(args) -> int:
-    result, world_plan = pipeline.plan_world(args.file)
+    result, world_plan = pipeline.plan_world(args.file, args.sources)
     if not _report(result) or world_plan is None:
         return EXIT_USER
     if args.expect_name and args.expect_name != world_plan.world:
@@ -122,7 +122,7 @@ def describe_lines(world_plan) -> list[str]:
 def command_run(args) -> int:
     from . import runner
 
-    world_plan = _plan(args.file)
+    world_plan = _plan(args.file, args.sources)
     if world_plan is None:
         return EXIT_USER
     return runner.run(world_plan, Path(args.inputs), Path(args.output) if args.output else None)
@@ -146,6 +146,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", metavar="DIR", required=True, help="output folder")
     p.add_argument("--depfile", metavar="FILE", help="also write a Makefile-style list of the files the output depends on")
     p.add_argument("--expect-name", metavar="NAME", help="fail unless the world is named NAME (build systems that name outputs after the file)")
+    _sources_argument(p)
     p.set_defaults(handler=command_build)
 
     p = commands.add_parser("graph", help="draw the pose tree and the twist tree", description="Write the pose tree and the twist tree side by side, as Graphviz .dot or, through Graphviz, .svg.")
@@ -161,8 +162,19 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("file", metavar="FILE", help="the .world file")
     p.add_argument("--inputs", metavar="IN.csv", required=True, help="the inputs, one row per step")
     p.add_argument("-o", "--output", metavar="OUT.csv", help="where to write the outputs (default: standard output)")
+    _sources_argument(p)
     p.set_defaults(handler=command_run)
     return parser
+
+
+def _sources_argument(p: argparse.ArgumentParser) -> None:
+    def count(text: str) -> int:
+        if not text.isdigit() or not 1 <= int(text) <= plan_sources.MAX_SOURCES:
+            raise argparse.ArgumentTypeError(f"expected a whole number from 1 to {plan_sources.MAX_SOURCES}, got {text!r}")
+        return int(text)
+    p.add_argument("--sources", metavar="N", type=count, default=1,
+                   help="spread the definitions over N source files, NAME.cpp and NAME_2.cpp to NAME_N.cpp, "
+                        "so that a parallel build compiles a large world on N cores (default 1)")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -34,11 +34,11 @@ def render(template: str, **context) -> str:
 
 
 def emit_world(plan) -> dict[str, str]:
-    """The header and the source of one world."""
-    return {
-        plan.header: render("world.hpp.j2", plan=plan),
-        plan.source: render("world.cpp.j2", plan=plan),
-    }
+    """The header and the source files of one world."""
+    files = {plan.header: render("world.hpp.j2", plan=plan)}
+    for source in plan.sources:
+        files[source.name] = render("world.cpp.j2", plan=plan, source=source)
+    return files
 
 
 def write_files(directory: Path, files: dict[str, str]) -> list[Path]:

@@ -72,13 +72,14 @@ def run_stages(path: str, stages=STAGES) -> Result:
     return Result(source, sink, [], value)
 
 
-def plan_world(path: str) -> tuple[Result, object]:
-    """Run the checking stages, then plan. The banner names the file relative to its project root and
-    not the output folder, so that the same .world gives the same bytes wherever they are written."""
+def plan_world(path: str, sources: int = 1) -> tuple[Result, object]:
+    """Run the checking stages, then plan (over `sources` source files). The banner names the file
+    relative to its project root and not the output folder, so that the same .world gives the same
+    bytes wherever they are written."""
     result = run_stages(path)
     if result.value is None:
         return result, None
     world_file = Path(path)
     source_path = relative_to_root(world_file, project_root(world_file)) or world_file.name
-    regenerate = f"worldc build {source_path} -o OUTPUT_DIR"
-    return result, plan.plan(result.value, source_path, regenerate)
+    regenerate = f"worldc build {source_path} -o OUTPUT_DIR" + (f" --sources {sources}" if sources > 1 else "")
+    return result, plan.plan(result.value, source_path, regenerate, sources)

@@ -25,7 +25,7 @@ import heapq
 from dataclasses import dataclass
 from typing import Callable
 
-from . import cpp, model, plan_aero, plan_wind
+from . import cpp, model, plan_aero, plan_sources, plan_wind
 from .model import ROOT
 
 INPUT_TYPES = {
@@ -142,6 +142,19 @@ class Assignment:
         return self.value if self.in_place or not self.target else f"{self.target} = {self.value}"
 
 
+def _stored(member: str, call: str) -> Assignment:
+    """`call` (without its closing parenthesis) completed with `member` as its out-parameter. The runtime
+    has an out-of-line, in-place form of each function whose result generated code stores in a member:
+    `R = f(x)` makes g++ -O2 inline Eigen's assignment at each such line, about half of the time it
+    takes to compile the constants of a large world."""
+    return Assignment(member, f"{call}, {member})", in_place=True)
+
+
+def _literal_position(kind: str, values) -> str:
+    """The in-place call (for `_stored`) that writes a constant position given in `kind` coordinates."""
+    return f"{TO_VEC3[kind]}({MAKE[kind]}({', '.join(cpp.double(v) for v in values)})"
+
+
 @dataclass(frozen=True)
 class Check:
     call: str
@@ -238,9 +251,11 @@ class Plan:
     queries: tuple[QueryPlan, ...]
     member_blocks: tuple[MemberBlock, ...]  # base classes of the View (large worlds only)
     view_members: tuple[tuple[Member, ...], ...]  # constants, edges, composites, query members, twists declared in the View itself
+    inputs_body: Body  # Inputs::Inputs: the fields' defaults
     constructor_body: Body  # View::View
     step_body: Body  # View::step
     check_body: Body  # the checks of World::synchronize
+    sources: tuple[plan_sources.SourceFile, ...] = ()  # the source files and the definitions in each
 
     @property
     def step_reads_inputs(self) -> bool:
@@ -303,16 +318,31 @@ def _apply(pose: _Pose, x: str) -> str:
     return rotated if pose.p is None else f"{rotated} + {pose.p.expr}"
 
 
-def _times(prefix: str, expr: str) -> str:
-    """`prefix` ('' or 'R * ') applied to `expr`, parenthesized unless it is a plain name or call."""
-    if not prefix or " " not in expr:
-        return prefix + expr
-    return f"{prefix}({expr})"
+def _called(prefix: str, expr: str) -> str:
+    """`prefix` ('', 'R * ' or 'R.transpose() * ') applied to `expr` as a runtime call: what query
+    functions use (an inline Eigen product in each of thousands of them is slow to compile)."""
+    if not prefix:
+        return expr
+    R = prefix[: -len(" * ")]
+    if R.endswith(".transpose()"):
+        return f"worldc::rotate_back({R[: -len('.transpose()')]}, {expr})"
+    return f"worldc::rotate({R}, {expr})"
 
 
-def plan(world: model.Model, source_path: str, regenerate: str) -> Plan:
-    """The plan of one checked world. `source_path` and `regenerate` go into the banner verbatim."""
-    return _Planner(world, source_path, regenerate).run()
+def _applied(pose: _Pose, x: str) -> str:
+    """`_apply` as a runtime call, for query functions (see `_called`)."""
+    if pose.R is None:
+        return x if pose.p is None else f"worldc::translate_point({pose.p.expr}, {x})"
+    if pose.p is None:
+        return f"worldc::rotate({pose.R.expr}, {x})"
+    return f"worldc::transform_point({pose.R.expr}, {pose.p.expr}, {x})"
+
+
+def plan(world: model.Model, source_path: str, regenerate: str, sources: int = 1) -> Plan:
+    """The plan of one checked world, its definitions spread over `sources` source files. `source_path`
+    and `regenerate` go into the banner verbatim."""
+    planned = _Planner(world, source_path, regenerate).run()
+    return dataclasses.replace(planned, sources=plan_sources.sources(planned, planned.source[:-len(".cpp")], sources))
 
 
 class _Planner:
@@ -396,31 +426,27 @@ class _Planner:
 
     # --- constant and per-step poses --------------------------------------------------------------------
     def _edge_literal(self, frame: model.Frame) -> tuple[str, str]:
-        """C++ expressions of the constant parts of a frame's edge: (rotation or '', position or '')."""
+        """The calls that write the constant parts of a frame's edge, without their last argument (the
+        member): (rotation or '', position or '')."""
         rotation = position = ""
         if frame.position is not None and frame.position.values is not None:
-            values = ", ".join(cpp.double(v) for v in frame.position.values)
-            if frame.position.kind == "cartesian" and not any(frame.position.values):
-                position = ""
-            elif frame.position.kind == "cartesian":
-                position = f"worldc::Vec3({values})"
-            else:
-                position = f"{TO_VEC3[frame.position.kind]}({MAKE[frame.position.kind]}({values}))"
+            if frame.position.kind != "cartesian" or any(frame.position.values):
+                position = _literal_position(frame.position.kind, frame.position.values)
         orientation = frame.orientation
         if orientation is not None and not frame.orientation_is_input:
             if orientation.kind == "ned":
                 lat, lon = (cpp.double(v) for v in frame.position.values[:2])
-                rotation = f"worldc::rotation_ecef_from_ned({lat}, {lon})"
+                rotation = f"worldc::rotation_ecef_from_ned({lat}, {lon}"
             elif orientation.kind == "euler321" and any(orientation.values):
                 values = ", ".join(cpp.double(v) for v in orientation.values)
-                rotation = f"worldc::rotation_from_euler321(worldc::euler321({values}))"
+                rotation = f"worldc::rotation_from_euler321(worldc::euler321({values})"
             elif orientation.kind == "quaternion_wxyz":
                 w, x, y, z = orientation.values
                 norm = (w * w + x * x + y * y + z * z) ** 0.5
                 unit = (w / norm, x / norm, y / norm, z / norm)
                 if unit != (1.0, 0.0, 0.0, 0.0):
                     values = ", ".join(cpp.double(v) for v in unit)
-                    rotation = f"worldc::rotation_from_quaternion(worldc::quaternion({values}))"
+                    rotation = f"worldc::rotation_from_quaternion(worldc::quaternion({values})"
         return rotation, position
 
     def _part(self, cpp_type: str, frames: tuple[str, str], comment: str, inputs: list[_Part], per_step: str,
@@ -463,10 +489,10 @@ class _Planner:
         R = p = None
         if rotation:
             R = self._part(MAT3, (parent, name), f"orientation of '{name}' relative to '{parent}'", [], "",
-                           lambda member: Assignment(member, rotation))
+                           lambda member: _stored(member, rotation))
         if position:
             p = self._part(VEC3, (parent, name), f"position of O_{name} relative to O_{parent}, in {parent} axes", [], "",
-                           lambda member: Assignment(member, position))
+                           lambda member: _stored(member, position))
         self.literals[name] = _Pose(R, p)
         return self.literals[name]
 
@@ -496,7 +522,7 @@ class _Planner:
             else:
                 Y, base, shift = a.shift  # the same sum, in Y's axes, whatever the top
                 t = self._part(VEC3, (Y, frame), f"position of O_{frame} relative to O_{Y}, in {Y} axes", [shift, bp], "composite",
-                               lambda m: Assignment(m, f"{shift.expr} + {bp.expr}"), "+")
+                               lambda m: _stored(m, f"worldc::add_vectors({shift.expr}, {bp.expr}"), "+")
             return _Pose(aR, self._moved(base.p, aR, t, top, frame), (Y, base, t))
         if aR is None or bR is None:
             R = aR or bR
@@ -512,7 +538,7 @@ class _Planner:
             return ap or bp
         comment = f"position of O_{frame} relative to O_{top}, in {top} axes"
         if aR is None:
-            return self._part(VEC3, (top, frame), comment, [ap, bp], "composite", lambda m: Assignment(m, f"{ap.expr} + {bp.expr}"), "+")
+            return self._part(VEC3, (top, frame), comment, [ap, bp], "composite", lambda m: _stored(m, f"worldc::add_vectors({ap.expr}, {bp.expr}"), "+")
         if ap is None:
             return self._part(VEC3, (top, frame), comment, [aR, bp], "composite",
                               lambda m: Assignment(m, f"worldc::rotate({aR.expr}, {bp.expr}, {m})", in_place=True), "rotate")
@@ -592,8 +618,8 @@ class _Planner:
         frames = (reference, subject)
         if R is None:
             if pa is None:
-                return self._part(VEC3, frames, comment, [pb], "query", lambda m: Assignment(m, f"-{pb.expr}"), "-")
-            return self._part(VEC3, frames, comment, [pa, pb], "query", lambda m: Assignment(m, f"{pa.expr} - {pb.expr}"), "a - b")
+                return self._part(VEC3, frames, comment, [pb], "query", lambda m: _stored(m, f"worldc::negate_vector({pb.expr}"), "-")
+            return self._part(VEC3, frames, comment, [pa, pb], "query", lambda m: _stored(m, f"worldc::subtract_vectors({pa.expr}, {pb.expr}"), "a - b")
         if pb is None:
             return self._part(VEC3, frames, comment, [R, pa], "query",
                               lambda m: Assignment(m, f"worldc::rotate_back({R.expr}, {pa.expr}, {m})", in_place=True), "rotate_back")
@@ -664,7 +690,7 @@ class _Planner:
             if key not in self.motion_constants:
                 member = self._member(self.constants, "worldc::Vec3", f"{which}_{frame.name}",
                                       f"{which} of '{frame.name}' in {motion.in_frame} axes (constant)")
-                self.constant_init.append(Assignment(member, f"worldc::Vec3({', '.join(cpp.double(v) for v in motion.values)})"))
+                self.constant_init.append(_stored(member, _literal_position("cartesian", motion.values)))
                 self.motion_constants[key] = member
             value = self.motion_constants[key]
         return f"{self._rotation(axes, motion.in_frame)}{value}" if axes != motion.in_frame else value
@@ -773,6 +799,8 @@ class _Planner:
             queries=tuple(queries),
             member_blocks=tuple(b for section, title in sections for b in _blocks(section, title)),
             view_members=tuple(() if _blocks(section, title) else tuple(section) for section, title in sections),
+            inputs_body=_body([[f"{g.frame}.{f.name} = {f.cpp_type}();" for f in g.fields] for g in groups] +
+                              [[f"{a.target} = {a.value};"] for a in defaults], "initialize", ""),
             constructor_body=_body(constructor, "construct", ""),
             step_body=_body(step, "step", "inputs"),
             check_body=_body([[f"{c.call};"] for c in checks], "check", "inputs, status"),
@@ -825,7 +853,7 @@ class _Planner:
                         R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
                         assignments.append(Assignment("", f"worldc::ned_frame_at({source}.position, {p.expr}, {R.expr})", "position, then north, east, down there"))
                     else:
-                        assignments.append(Assignment(p.expr, f"{TO_VEC3[kind]}({source}.position)"))
+                        assignments.append(_stored(p.expr, f"{TO_VEC3[kind]}({source}.position"))
                 if frame.orientation_is_input and not ned:
                     kind = frame.orientation.kind
                     fields.append(Field(INPUT_TYPES[kind], "orientation", f"of {name} relative to {frame.pose_parent} ({kind})"))
@@ -837,9 +865,9 @@ class _Planner:
                     if quaternion:
                         checks.append(Check(f"worldc::check_unit_quaternion({source}.orientation, {cpp.string(name)}, \"orientation\", status)"))
                         defaults.append(Assignment(f"{name}.orientation.w", "1.0"))
-                        assignments.append(Assignment(R.expr, f"worldc::rotation_from_quaternion(worldc::normalized({source}.orientation))"))
+                        assignments.append(_stored(R.expr, f"worldc::rotation_from_quaternion(worldc::normalized({source}.orientation)"))
                     else:
-                        assignments.append(Assignment(R.expr, f"worldc::rotation_from_euler321({source}.orientation)"))
+                        assignments.append(_stored(R.expr, f"worldc::rotation_from_euler321({source}.orientation"))
                 self.edge_poses[name] = _Pose(R, p)
                 updates.append(EdgeUpdate(name, tuple(assignments)))
             for which, unit, what in (("velocity", "m/s", f"of O_{name}"), ("angular_velocity", "rad/s", f"of {name}")):
@@ -866,9 +894,7 @@ class _Planner:
             argument = f"worldc::Point<{self.world.name}::{of_tag}>({TO_VEC3[kind]}({variable}))"
             return "at.xyz()", f"const worldc::Point<{of_tag}>& at", (Field(INPUT_TYPES[kind], variable, ""),), columns, argument
         member = self._member(self.constants, "worldc::Vec3", f"point_{name}", f"the point of query '{name}', in {subject} coordinates")
-        values = ", ".join(cpp.double(v) for v in query.at.values)
-        literal = f"worldc::Vec3({values})" if query.at.kind == "cartesian" else f"{TO_VEC3[query.at.kind]}({MAKE[query.at.kind]}({values}))"
-        self.constant_init.append(Assignment(member, literal))
+        self.constant_init.append(_stored(member, _literal_position(query.at.kind, query.at.values)))
         return member, "", (), (), ""
 
     def _query(self, query: model.Query) -> QueryPlan:
@@ -893,7 +919,7 @@ class _Planner:
         rotate = self._rotation(target, reference)
         in_tag = cpp.tag(target)
         position_type = f"worldc::Position<{of_tag}, {ref_tag}, {in_tag}>"
-        position = _ZERO if pose.p is None else f"{rotate}{pose.p.expr}"
+        position = _ZERO if pose.p is None else _called(rotate, pose.p.expr)
         if query.kind == "pose":
             return_type = f"worldc::Pose<{of_tag}, {ref_tag}, {in_tag}>"
             rotation = _ONE if pose.R is None else pose.R.expr
@@ -909,7 +935,7 @@ class _Planner:
         return_type = f"worldc::Position<worldc::PointOf<{of_tag}>, {ref_tag}, {in_tag}>"
         description = f"position of a point given in {subject} coordinates ({query.at.kind}), relative to O_{reference}, in {target} axes"
         coordinates, parameter, variables, argument_columns, argument = self._point(query, subject)
-        body = (f"return {return_type}({_times(rotate, _apply(pose, coordinates))});",)
+        body = (f"return {return_type}({_called(rotate, _applied(pose, coordinates))});",)
         return QueryPlan(name, description, return_type, f"{name}_type", parameter, body, variables, argument_columns, argument, columns)
 
     def _motion_query(self, query: model.Query) -> QueryPlan:

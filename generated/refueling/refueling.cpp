@@ -53,20 +53,20 @@ Inputs::Inputs()
 View::View()
     : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul), aero_ReceiverAero_(make_aero_ReceiverAero())
 {
-    p_TankerBody_HoseExit_ = worldc::Vec3(-20.1, 8.5, 1.2);
-    p_ReceiverBody_ProbeTip_ = worldc::Vec3(8.2, 0.6, -1.1);
-    R_ReceiverBody_ReceiverHDU_ = worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0));
-    p_ReceiverBody_ReceiverHDU_ = worldc::Vec3(6.0, 0.0, -0.5);
-    R_TankerBody_TankerWake_ = worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0));
-    p_TankerBody_TankerWake_ = worldc::Vec3(-30.0, 0.0, 0.0);
-    p_ReceiverBody_BowWave_ = worldc::Vec3(9.5, 0.0, 0.0);
-    p_BowWave_ProbeTip_ = p_ReceiverBody_ProbeTip_ - p_ReceiverBody_BowWave_;
-    R_ECEF_GustOrigin_ = worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182);
-    R_GustOrigin_GustAxes_ = worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0));
+    worldc::to_vec3(worldc::cartesian(-20.1, 8.5, 1.2), p_TankerBody_HoseExit_);
+    worldc::to_vec3(worldc::cartesian(8.2, 0.6, -1.1), p_ReceiverBody_ProbeTip_);
+    worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0), R_ReceiverBody_ReceiverHDU_);
+    worldc::to_vec3(worldc::cartesian(6.0, 0.0, -0.5), p_ReceiverBody_ReceiverHDU_);
+    worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0), R_TankerBody_TankerWake_);
+    worldc::to_vec3(worldc::cartesian(-30.0, 0.0, 0.0), p_TankerBody_TankerWake_);
+    worldc::to_vec3(worldc::cartesian(9.5, 0.0, 0.0), p_ReceiverBody_BowWave_);
+    worldc::subtract_vectors(p_ReceiverBody_ProbeTip_, p_ReceiverBody_BowWave_, p_BowWave_ProbeTip_);
+    worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182, R_ECEF_GustOrigin_);
+    worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0), R_GustOrigin_GustAxes_);
     worldc::compose_rotations(R_ECEF_GustOrigin_, R_GustOrigin_GustAxes_, R_ECEF_GustAxes_);
-    p_ECEF_GustOrigin_ = worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0));
+    worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0), p_ECEF_GustOrigin_);
     worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_HoseExit_, p_TankerWake_HoseExit_);
-    p_BowWave_ReceiverAero_ = -p_ReceiverBody_BowWave_;
+    worldc::negate_vector(p_ReceiverBody_BowWave_, p_BowWave_ReceiverAero_);
     wind_VerticalGust_.set(8.0, 106.68, 0.0, worldc::Vec3(0.0, 0.0, -1.0));
 }
 
@@ -92,7 +92,7 @@ drogue_in_hdu_type View::drogue_in_hdu() const
 
 hdu_point_wgs84_type View::hdu_point_wgs84(const worldc::Point<frame::ReceiverHDU>& at) const
 {
-    return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(R_ECEF_ReceiverHDU_ * at.xyz() + p_ECEF_ReceiverHDU_);
+    return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(worldc::transform_point(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, at.xyz()));
 }
 
 wake_attitude_type View::wake_attitude() const
@@ -218,16 +218,16 @@ void View::step(const Inputs& inputs)
     // frame 'TankerCarriedNED'
     worldc::ned_frame_at(inputs.TankerCarriedNED.position, p_ECEF_TankerCarriedNED_, R_ECEF_TankerCarriedNED_);  // position, then north, east, down there
     // frame 'TankerBody'
-    R_TankerCarriedNED_TankerBody_ = worldc::rotation_from_euler321(inputs.TankerBody.orientation);
+    worldc::rotation_from_euler321(inputs.TankerBody.orientation, R_TankerCarriedNED_TankerBody_);
     // frame 'Drogue'
-    p_HoseExit_Drogue_ = worldc::to_vec3(inputs.Drogue.position);
+    worldc::to_vec3(inputs.Drogue.position, p_HoseExit_Drogue_);
     // frame 'ReceiverCarriedNED'
     worldc::ned_frame_at(inputs.ReceiverCarriedNED.position, p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverCarriedNED_);  // position, then north, east, down there
     // frame 'ReceiverBody'
-    R_ReceiverCarriedNED_ReceiverBody_ = worldc::rotation_from_euler321(inputs.ReceiverBody.orientation);
+    worldc::rotation_from_euler321(inputs.ReceiverBody.orientation, R_ReceiverCarriedNED_ReceiverBody_);
     // shared compositions
     worldc::compose_rotations(R_ECEF_TankerCarriedNED_, R_TankerCarriedNED_TankerBody_, R_ECEF_TankerBody_);
-    p_TankerBody_Drogue_ = p_TankerBody_HoseExit_ + p_HoseExit_Drogue_;
+    worldc::add_vectors(p_TankerBody_HoseExit_, p_HoseExit_Drogue_, p_TankerBody_Drogue_);
     worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_Drogue_, p_ECEF_Drogue_);
     worldc::compose_rotations(R_ECEF_ReceiverCarriedNED_, R_ReceiverCarriedNED_ReceiverBody_, R_ECEF_ReceiverBody_);
     worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ProbeTip_, p_ECEF_ProbeTip_);

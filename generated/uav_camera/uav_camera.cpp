@@ -52,13 +52,13 @@ Inputs::Inputs()
 
 View::View()
 {
-    R_GimbalYaw_Camera_ = worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5));
-    p_Body_GimbalBase_ = worldc::Vec3(0.3, 0.0, 0.15);
-    p_GimbalYaw_Camera_ = worldc::Vec3(0.04, 0.0, 0.02);
-    p_Airfield_Runway_ = worldc::Vec3(120.0, -40.0, 0.0);
-    R_Airfield_Runway_ = worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0));
-    p_Body_Antenna_ = worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1));
-    point_camera_twist_ = worldc::Vec3(0.0, 0.0, 100.0);
+    worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5), R_GimbalYaw_Camera_);
+    worldc::to_vec3(worldc::cartesian(0.3, 0.0, 0.15), p_Body_GimbalBase_);
+    worldc::to_vec3(worldc::cartesian(0.04, 0.0, 0.02), p_GimbalYaw_Camera_);
+    worldc::to_vec3(worldc::cartesian(120.0, -40.0, 0.0), p_Airfield_Runway_);
+    worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0), R_Airfield_Runway_);
+    worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1), p_Body_Antenna_);
+    worldc::to_vec3(worldc::cartesian(0.0, 0.0, 100.0), point_camera_twist_);
     wind_SurfaceWind_.set(6.0, 0.6096, 3.490658503988659);
     wind_TerrainFlow_.set(grid_TerrainFlow, 4, 3, 2, worldc::Vec3(-300.0, -200.0, -120.0), worldc::Vec3(200.0, 200.0, 120.0));
 }
@@ -85,7 +85,7 @@ antenna_in_body_type View::antenna_in_body() const
 
 ray_in_runway_type View::ray_in_runway(const worldc::Point<frame::Camera>& at) const
 {
-    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(R_Airfield_Runway_ * (R_Camera_Runway_.transpose() * at.xyz() + p_Runway_Camera_));
+    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(worldc::rotate(R_Airfield_Runway_, worldc::transform_point(R_Camera_Runway_.transpose(), p_Runway_Camera_, at.xyz())));
 }
 
 camera_attitude_type View::camera_attitude() const
@@ -145,12 +145,12 @@ terrain_at_body_type View::terrain_at_body() const
 void View::step(const Inputs& inputs)
 {
     // frame 'Body'
-    p_Airfield_Body_ = worldc::to_vec3(inputs.Body.position);
-    R_Airfield_Body_ = worldc::rotation_from_quaternion(worldc::normalized(inputs.Body.orientation));
+    worldc::to_vec3(inputs.Body.position, p_Airfield_Body_);
+    worldc::rotation_from_quaternion(worldc::normalized(inputs.Body.orientation), R_Airfield_Body_);
     // frame 'GimbalYaw'
-    R_GimbalBase_GimbalYaw_ = worldc::rotation_from_euler321(inputs.GimbalYaw.orientation);
+    worldc::rotation_from_euler321(inputs.GimbalYaw.orientation, R_GimbalBase_GimbalYaw_);
     // frame 'Target'
-    p_Runway_Target_ = worldc::cartesian_from_spherical(inputs.Target.position);
+    worldc::cartesian_from_spherical(inputs.Target.position, p_Runway_Target_);
     // shared compositions
     worldc::compose_rotations(R_Airfield_Body_, R_GimbalBase_GimbalYaw_, R_Airfield_GimbalYaw_);
     worldc::compose_rotations(R_Airfield_GimbalYaw_, R_GimbalYaw_Camera_, R_Airfield_Camera_);

@@ -41,8 +41,8 @@ def test_fixed_chains_fold_into_one_constant_per_path(tmp_path):
     # Per step, F3 relative to the root costs one vector sum, however long the fixed chain below Mover
     # (a pure translation): its orientation is the constant R_F1_F2_ itself.
     updates = {a.target: a.statement for a in plan.composite_updates}
-    assert updates == {"p_RootFrame_F3_": "p_RootFrame_F3_ = p_RootFrame_Mover_ + p_Mover_F3_",
-                       "p_RootFrame_F2_": "p_RootFrame_F2_ = p_RootFrame_Mover_ + p_Mover_F1_"}
+    assert updates == {"p_RootFrame_F3_": "worldc::add_vectors(p_RootFrame_Mover_, p_Mover_F3_, p_RootFrame_F3_)",
+                       "p_RootFrame_F2_": "worldc::add_vectors(p_RootFrame_Mover_, p_Mover_F1_, p_RootFrame_F2_)"}
     # A query entirely inside a fixed chain is a constant: nothing per step.
     assert all("Mover" not in a.target for a in plan.query_updates)
 
@@ -88,11 +88,11 @@ query c = position of Drogue relative_to RootFrame in RootFrame
     # Body's axes, so Drogue relative to Probe (which has Ned's axes) has Body's orientation, by no
     # product at all; their offsets add up in Body's axes, rotated once for each top that asks.
     assert steps == [
-        "p_Body_Drogue_ = p_Body_Hose_ + p_Hose_Drogue_",
+        "worldc::add_vectors(p_Body_Hose_, p_Hose_Drogue_, p_Body_Drogue_)",
         "worldc::rotate(R_Ned_Body_, p_Body_Drogue_, p_Ned_Drogue_)",
         "worldc::compose_rotations(R_RootFrame_Ned_, R_Ned_Body_, R_RootFrame_Body_)",
         "worldc::compose_positions(p_RootFrame_Ned_, R_RootFrame_Body_, p_Body_Drogue_, p_RootFrame_Drogue_)",
-        "p_Probe_Drogue_ = p_Ned_Drogue_ - p_Ned_Probe_"]
+        "worldc::subtract_vectors(p_Ned_Drogue_, p_Ned_Probe_, p_Probe_Drogue_)"]
     assert [q.body for q in plan.queries][:2] == [
         ("return worldc::Pose<frame::Drogue, frame::Probe, frame::Probe>(worldc::Position<frame::Drogue, frame::Probe, frame::Probe>("
          "p_Probe_Drogue_), worldc::Orientation<frame::Drogue, frame::Probe>(R_Ned_Body_));",),

@@ -1,6 +1,7 @@
 """Large worlds' generated code is split for g++ (function bodies into private member functions, the
-View's members into base classes); forced on the examples with tiny limits, the split code must compile
-as strict C++98 and compute exactly what the unsplit code computes."""
+View's members into base classes, and with --sources N the definitions into N source files); forced on
+the examples with tiny limits, the split code must compile as strict C++98 and compute exactly what the
+unsplit code computes."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import math
 
 import pytest
 
-from compiler import pipeline
+from compiler import emit, pipeline
 from compiler import plan as plan_module
 from conftest import run_cli
 
@@ -74,6 +75,37 @@ def test_split_code_computes_what_unsplit_code_computes(example, tmp_path, monke
     monkeypatch.setattr(plan_module, "BODY_LIMIT", 5)
     monkeypatch.setattr(plan_module, "BLOCK_MEMBERS", 4)
     monkeypatch.setattr(plan_module._body, "__defaults__", (5,))
-    code, _, err = run_cli("run", str(example), "--inputs", str(inputs), "-o", str(tmp_path / "split.csv"))
+    code, _, err = run_cli("run", str(example), "--inputs", str(inputs), "-o", str(tmp_path / "split.csv"), "--sources", "3")
     assert code == 0, err  # `worldc run` compiles with g++ -std=c++98 -pedantic -Wall -Wextra -Werror
     assert (tmp_path / "split.csv").read_text() == (tmp_path / "whole.csv").read_text()
+
+
+def _definitions(text: str) -> list[str]:
+    """The first line of each function definition of a generated source file (they start in column 0)."""
+    return [line for line in text.splitlines() if line[:1].isalpha() and "(" in line and not line.startswith("namespace")]
+
+
+def test_sources_spread_every_definition_once_in_order(example, tiny_limits):
+    _, whole = pipeline.plan_world(str(example))
+    _, spread = pipeline.plan_world(str(example), 3)
+    one = emit.emit_world(whole)
+    three = emit.emit_world(spread)
+    stem = whole.source[:-len(".cpp")]
+    assert sorted(three) == sorted([whole.header, f"{stem}.cpp", f"{stem}_2.cpp", f"{stem}_3.cpp"])
+    # The header is the same but for its banner's regenerate command.
+    assert three[whole.header].splitlines()[1].endswith("-o OUTPUT_DIR --sources 3")
+    assert three[whole.header].splitlines()[2:] == one[whole.header].splitlines()[2:]
+    definitions = [d for name in (f"{stem}.cpp", f"{stem}_2.cpp", f"{stem}_3.cpp") for d in _definitions(three[name])]
+    assert sorted(definitions) == sorted(_definitions(one[whole.source]))
+    assert all(_definitions(three[name]) for name in three if name.endswith(".cpp"))  # none is empty here
+    # The constant data (gridded winds, sections) is in the first file, with the constructor that uses it.
+    if whole.wind_data or whole.aeros:
+        assert "namespace {" in three[f"{stem}.cpp"] and "View::View()" in three[f"{stem}.cpp"]
+        assert all("namespace {" not in three[f"{stem}_{k}.cpp"] for k in (2, 3))
+
+
+@pytest.mark.parametrize("bad", ["0", "65", "two", "-1"])
+def test_a_bad_sources_count_is_a_usage_error_and_writes_nothing(example, tmp_path, bad):
+    code, _, err = run_cli("build", str(example), "-o", str(tmp_path / "out"), "--sources", bad)
+    assert code == 2 and "--sources" in err and "from 1 to 64" in err
+    assert not (tmp_path / "out").exists()

@@ -9,7 +9,8 @@
 find_package(orocos_kdl REQUIRED)
 
 worldc_add_world(motion_world_motion WORLD ${CMAKE_CURRENT_SOURCE_DIR}/motion.world)
-worldc_add_world(motion_world_refueling WORLD ${PROJECT_SOURCE_DIR}/examples/refueling.world)
+# Split over three source files: the motion tests then also cover worldc build --sources.
+worldc_add_world(motion_world_refueling WORLD ${PROJECT_SOURCE_DIR}/examples/refueling.world SOURCES 3)
 worldc_add_world(motion_world_uav_camera WORLD ${PROJECT_SOURCE_DIR}/examples/uav_camera.world)
 
 # An example world with extra pose queries appended (EXAMPLE_fd.queries), renamed EXAMPLE_fd:
