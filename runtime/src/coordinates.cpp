@@ -1,7 +1,6 @@
 // Spherical and cylindrical coordinates.  Conventions: worldc/coordinates.hpp.
 #include <worldc/coordinates.hpp>
 #include <worldc/numeric.hpp>
-#include <worldc/sin_cos.hpp>
 
 #include <cmath>
 
@@ -18,11 +17,9 @@ double azimuth_of(double x, double y) {
 }  // namespace
 
 Vec3 cartesian_from_spherical(const Spherical& s) {
-  double se, ce, sa, ca;
-  sin_cos(s.elevation, se, ce);
-  sin_cos(s.azimuth, sa, ca);
-  const double horizontal = s.range * ce;
-  return Vec3(horizontal * ca, horizontal * sa, s.range * se);
+  const double horizontal = s.range * std::cos(s.elevation);
+  return Vec3(horizontal * std::cos(s.azimuth), horizontal * std::sin(s.azimuth),
+              s.range * std::sin(s.elevation));
 }
 
 Spherical spherical_from_cartesian(const Vec3& v) {
@@ -35,9 +32,7 @@ Spherical spherical_from_cartesian(const Vec3& v) {
 }
 
 Vec3 cartesian_from_cylindrical(const Cylindrical& c) {
-  double sa, ca;
-  sin_cos(c.azimuth, sa, ca);
-  return Vec3(c.radius * ca, c.radius * sa, c.z);
+  return Vec3(c.radius * std::cos(c.azimuth), c.radius * std::sin(c.azimuth), c.z);
 }
 
 void to_vec3(const Cartesian& c, Vec3& v) { v = to_vec3(c); }

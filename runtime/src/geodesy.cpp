@@ -2,7 +2,6 @@
 // special values: worldc/geodesy.hpp.
 #include <worldc/geodesy.hpp>
 #include <worldc/numeric.hpp>
-#include <worldc/sin_cos.hpp>
 
 #include <cfloat>
 #include <cmath>
@@ -19,9 +18,8 @@ const double max_radius = 2 * wgs84::a / DBL_EPSILON;
 }  // namespace
 
 Vec3 ecef_from_geodetic(const Geodetic& g) {
-  double sphi, cphi, slam, clam;
-  sin_cos(g.latitude, sphi, cphi);
-  sin_cos(g.longitude, slam, clam);
+  const double sphi = std::sin(g.latitude), cphi = std::cos(g.latitude);
+  const double slam = std::sin(g.longitude), clam = std::cos(g.longitude);
   const double n = wgs84::a / std::sqrt(1 - wgs84::e2 * sphi * sphi);
   const double r = (n + g.height) * cphi;
   return Vec3(r * clam, r * slam, (e2m * n + g.height) * sphi);
@@ -90,9 +88,8 @@ Geodetic geodetic_from_ecef(const Vec3& p_ecef) {
 }
 
 Mat3 rotation_ecef_from_ned(double latitude, double longitude) {
-  double sphi, cphi, slam, clam;
-  sin_cos(latitude, sphi, cphi);
-  sin_cos(longitude, slam, clam);
+  const double sphi = std::sin(latitude), cphi = std::cos(latitude);
+  const double slam = std::sin(longitude), clam = std::cos(longitude);
   Mat3 R;
   // Column 0: north; column 1: east; column 2: down.
   R(0, 0) = -sphi * clam;  R(0, 1) = -slam;  R(0, 2) = -cphi * clam;
@@ -108,9 +105,8 @@ void rotation_ecef_from_ned(double latitude, double longitude, Mat3& R_ecef_ned)
 
 void ned_frame_at(const Geodetic& g, Vec3& p_ecef, Mat3& R_ecef_ned) {
   // The same expressions as ecef_from_geodetic and rotation_ecef_from_ned, sharing one sin/cos each.
-  double sphi, cphi, slam, clam;
-  sin_cos(g.latitude, sphi, cphi);
-  sin_cos(g.longitude, slam, clam);
+  const double sphi = std::sin(g.latitude), cphi = std::cos(g.latitude);
+  const double slam = std::sin(g.longitude), clam = std::cos(g.longitude);
   const double n = wgs84::a / std::sqrt(1 - wgs84::e2 * sphi * sphi);
   const double r = (n + g.height) * cphi;
   p_ecef = Vec3(r * clam, r * slam, (e2m * n + g.height) * sphi);

@@ -2,7 +2,6 @@
 // and formulas: worldc/rotation.hpp.
 #include <worldc/rotation.hpp>
 #include <worldc/numeric.hpp>
-#include <worldc/sin_cos.hpp>
 
 #include <cmath>
 
@@ -16,10 +15,9 @@ const double gimbal_lock_cos_pitch = 1e-15;
 }  // namespace
 
 Mat3 rotation_from_euler321(const Euler321& e) {
-  double cy, sy, cp, sp, cr, sr;
-  sin_cos(e.yaw, sy, cy);
-  sin_cos(e.pitch, sp, cp);
-  sin_cos(e.roll, sr, cr);
+  const double cy = std::cos(e.yaw), sy = std::sin(e.yaw);
+  const double cp = std::cos(e.pitch), sp = std::sin(e.pitch);
+  const double cr = std::cos(e.roll), sr = std::sin(e.roll);
   Mat3 R;
   R(0, 0) = cy * cp;
   R(0, 1) = cy * sp * sr - sy * cr;
@@ -42,8 +40,7 @@ Euler321 euler321_from_rotation(const Mat3& R) {
     e.yaw = atan2_half_open(-R(0, 1), R(1, 1));
   } else {
     e.roll = atan2_half_open(R(2, 1), R(2, 2));
-    double sr, cr;
-    sin_cos(e.roll, sr, cr);
+    const double cr = std::cos(e.roll), sr = std::sin(e.roll);
     // Column 1 of M = R * Rx(roll)^T = Rz(yaw) * Ry(pitch): (-sin yaw, cos yaw, 0).
     const double m01 = R(0, 1) * cr - R(0, 2) * sr;
     const double m11 = R(1, 1) * cr - R(1, 2) * sr;
@@ -116,10 +113,9 @@ Quaternion quaternion_from_rotation(const Mat3& R) {
 }
 
 Quaternion quaternion_from_euler321(const Euler321& e) {
-  double cy, sy, cp, sp, cr, sr;
-  sin_cos(0.5 * e.yaw, sy, cy);
-  sin_cos(0.5 * e.pitch, sp, cp);
-  sin_cos(0.5 * e.roll, sr, cr);
+  const double cy = std::cos(0.5 * e.yaw), sy = std::sin(0.5 * e.yaw);
+  const double cp = std::cos(0.5 * e.pitch), sp = std::sin(0.5 * e.pitch);
+  const double cr = std::cos(0.5 * e.roll), sr = std::sin(0.5 * e.roll);
   Quaternion q;
   q.w = cy * cp * cr + sy * sp * sr;
   q.x = cy * cp * sr - sy * sp * cr;

@@ -16,8 +16,7 @@ add_executable(worldc_runtime_tests
   test_rotation.cpp
   test_coordinates.cpp
   test_transform.cpp
-  test_status.cpp
-  test_sin_cos.cpp)
+  test_status.cpp)
 set_target_properties(worldc_runtime_tests PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_include_directories(worldc_runtime_tests SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
