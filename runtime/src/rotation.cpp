@@ -15,10 +15,17 @@ const double gimbal_lock_cos_pitch = 1e-15;
 }  // namespace
 
 Mat3 rotation_from_euler321(const Euler321& e) {
+  Mat3 R;
+  rotation_from_euler321(e, R);
+  return R;
+}
+
+// The in-place form is the implementation: the generated step calls it for every Euler-angle input,
+// and writing the result where it is kept saves the copy.
+void rotation_from_euler321(const Euler321& e, Mat3& R) {
   const double cy = std::cos(e.yaw), sy = std::sin(e.yaw);
   const double cp = std::cos(e.pitch), sp = std::sin(e.pitch);
   const double cr = std::cos(e.roll), sr = std::sin(e.roll);
-  Mat3 R;
   R(0, 0) = cy * cp;
   R(0, 1) = cy * sp * sr - sy * cr;
   R(0, 2) = cy * sp * cr + sy * sr;
@@ -28,7 +35,6 @@ Mat3 rotation_from_euler321(const Euler321& e) {
   R(2, 0) = -sp;
   R(2, 1) = cp * sr;
   R(2, 2) = cp * cr;
-  return R;
 }
 
 Euler321 euler321_from_rotation(const Mat3& R) {
@@ -50,11 +56,16 @@ Euler321 euler321_from_rotation(const Mat3& R) {
 }
 
 Mat3 rotation_from_quaternion(const Quaternion& q) {
+  Mat3 R;
+  rotation_from_quaternion(q, R);
+  return R;
+}
+
+void rotation_from_quaternion(const Quaternion& q, Mat3& R) {
   const double s = 2 / (q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   const double xx = s * q.x * q.x, yy = s * q.y * q.y, zz = s * q.z * q.z;
   const double xy = s * q.x * q.y, xz = s * q.x * q.z, yz = s * q.y * q.z;
   const double wx = s * q.w * q.x, wy = s * q.w * q.y, wz = s * q.w * q.z;
-  Mat3 R;
   R(0, 0) = 1 - (yy + zz);
   R(0, 1) = xy - wz;
   R(0, 2) = xz + wy;
@@ -64,11 +75,7 @@ Mat3 rotation_from_quaternion(const Quaternion& q) {
   R(2, 0) = xz - wy;
   R(2, 1) = yz + wx;
   R(2, 2) = 1 - (xx + yy);
-  return R;
 }
-
-void rotation_from_euler321(const Euler321& e, Mat3& R) { R = rotation_from_euler321(e); }
-void rotation_from_quaternion(const Quaternion& q, Mat3& R) { R = rotation_from_quaternion(q); }
 
 Quaternion quaternion_from_rotation(const Mat3& R) {
   const double trace = R(0, 0) + R(1, 1) + R(2, 2);
