@@ -38,6 +38,13 @@ def run_worldc(*args: str, cwd: Path | None = None, env: dict | None = None) -> 
     return subprocess.run([WORLDC, *args], cwd=cwd, env=full_env, capture_output=True, text=True)
 
 
+@pytest.fixture(scope="session")
+def cache(tmp_path_factory) -> dict[str, str]:
+    """The environment of a `worldc run` with a compile cache of its own, shared by the whole session:
+    the runtime archive is then compiled once, not once per module (entries are keyed by content)."""
+    return {"XDG_CACHE_HOME": str(tmp_path_factory.mktemp("cache"))}
+
+
 @pytest.fixture(params=EXAMPLES, ids=[p.stem for p in EXAMPLES])
 def example(request) -> Path:
     return request.param

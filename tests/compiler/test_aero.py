@@ -143,7 +143,7 @@ CASES = [
 
 
 @pytest.fixture(scope="module")
-def results(tmp_path_factory):
+def results(tmp_path_factory, cache):
     folder = tmp_path_factory.mktemp("aero")
     (folder / "aerotest.world").write_text(WORLD)
     (folder / "elliptic.sections").write_text(_sections())
@@ -158,8 +158,7 @@ def results(tmp_path_factory):
             # The wing moves forward and down (w = V sin alpha): the air meets it at +alpha.
             writer.writerow([k, 0, 0, 0, SPEED * math.cos(ALPHA), 0, SPEED * math.sin(ALPHA), roll_rate, 0, 0, *wake, *wind, circulation, RHO,
                              0, -4, 0, 1, 0, 0, 4, 0, 1, 0])
-    env = {"XDG_CACHE_HOME": str(folder / "cache")}
-    done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=env)
+    done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=cache)
     assert done.returncode == 0, done.stderr
     with open(folder / "out.csv") as handle:
         rows = list(csv.DictReader(handle))

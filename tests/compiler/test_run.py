@@ -15,11 +15,6 @@ UAV = ROOT / "examples" / "uav_camera.world"
 REFUELING = ROOT / "examples" / "refueling.world"
 
 
-@pytest.fixture(scope="module")
-def cache(tmp_path_factory):
-    return {"XDG_CACHE_HOME": str(tmp_path_factory.mktemp("cache"))}
-
-
 def rz(a):
     c, s = math.cos(a), math.sin(a)
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])

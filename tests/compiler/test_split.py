@@ -66,8 +66,8 @@ def test_tiny_limits_split_every_body_and_section(example, tiny_limits):
     assert all(len(b.members) <= 4 for b in plan.member_blocks)
 
 
-def test_split_code_computes_what_unsplit_code_computes(example, tmp_path, monkeypatch):
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+def test_split_code_computes_what_unsplit_code_computes(example, tmp_path, monkeypatch, cache):
+    monkeypatch.setenv("XDG_CACHE_HOME", cache["XDG_CACHE_HOME"])
     inputs = tmp_path / "in.csv"
     _inputs(example, inputs)
     code, _, err = run_cli("run", str(example), "--inputs", str(inputs), "-o", str(tmp_path / "whole.csv"))

@@ -70,11 +70,6 @@ def _run(world, rows, tmp_path, cache):
         return list(csv.DictReader(handle))
 
 
-@pytest.fixture(scope="module")
-def cache(tmp_path_factory):
-    return {"XDG_CACHE_HOME": str(tmp_path_factory.mktemp("cache"))}
-
-
 def _vec(row, name):
     return np.array([float(row[f"{name}.{c}"]) for c in "xyz"])
 
