@@ -294,12 +294,15 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
                          verdict(r["worldc"]["cpu_s"] < 5)])
             rows.append(["10,000 frames: worldc build < 500 MB", f"{r['worldc']['peak_mib']:.0f} MiB", verdict(r["worldc"]["peak_mib"] * 1.048576 < 500)])
             g = r["gxx"]
+            files = len(g.get("per_file_cpu_s", [g["cpu_s"]]))
+            slowest = max(g.get("per_file_cpu_s", [g["cpu_s"]]))
+            label = f"10,000 frames: g++ -O2 < 2 min on 2 cores ({files} source file{'s' if files > 1 else ''} at once)"
             shown = (f"killed after {g['cpu_s']:.0f} s CPU ({g['wall_s']:.0f} s wall)" if g["killed"]
-                     else f"{g['cpu_s']:.0f} s CPU ({g['wall_s']:.0f} s wall)")
+                     else f"{g['wall_s']:.0f} s wall (slowest file {slowest:.0f} s CPU; {g['cpu_s']:.0f} s CPU in all)")
             if g["killed"] and g["cpu_s"] < 120:
-                rows.append(["10,000 frames: g++ -O2 < 2 min on 2 cores", shown, "**inconclusive** (killed by the wall-clock backstop)"])
+                rows.append([label, shown, "**inconclusive** (killed by the wall-clock backstop)"])
             else:
-                rows.append(["10,000 frames: g++ -O2 < 2 min on 2 cores", shown, verdict(not g["killed"] and g["cpu_s"] < 120)])
+                rows.append([label, shown, verdict(not g["killed"] and slowest < 120 and g["wall_s"] < 120)])
         k = [r for r in scale["rows"] if r["frames"] == 1000]
         if big and k:
             a, b = k[0], big[0]
@@ -310,6 +313,11 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
                 e_step = math.log(b["step"]["ns_per_step"] / a["step"]["ns_per_step"]) / math.log(10)
                 rows.append(["per-step cost grows linearly (ns/step, 1,000 -> 10,000 frames)", f"exponent {e_step:.2f}",
                              verdict(e_step <= SUPERLINEAR)])
+                ia, ib = a["step"].get("instructions_per_step"), b["step"].get("instructions_per_step")
+                if ia and ib:
+                    e_ins = math.log(ib / ia) / math.log(10)
+                    rows.append(["per-step work grows linearly (instructions/step, 1,000 -> 10,000 frames)",
+                                 f"exponent {e_ins:.2f}", verdict(e_ins <= SUPERLINEAR)])
             else:
                 rows.append(["per-step cost grows linearly (ns/step, 1,000 -> 10,000 frames)", "n/a (10,000 frames not compiled)",
                              "**inconclusive**"])
@@ -518,8 +526,6 @@ def explain(runs: dict, instructions: dict, lto: dict, top: list, statements: di
     trig = sum(c for c, f in top if "sincos" in f or f in ("__sin_fma", "__cos_fma"))
     statements = dict(statements, edge_instructions=sum(c for c, f in top if f.split("(")[0] in (
         "worldc::rotation_from_euler321", "worldc::ned_frame_at", "worldc::ecef_from_geodetic", "worldc::rotation_ecef_from_ned")))
-    reach = ("both below what the expert's code takes for the same work" if tf2 / 30 < ex and kdl / 3 < ex else
-             "below what the expert's code takes for the same work" if min(tf2 / 30, kdl / 3) < ex else "within reach")
     text = [
         f"The generated step costs {ns(gen)} ns against {ns(ex)} ns for the expert's hand-written code "
         f"({gen / ex:.2f}x) and {ns(rt)} ns for the same hand-written composition on the runtime's math "
@@ -545,17 +551,19 @@ def explain(runs: dict, instructions: dict, lto: dict, top: list, statements: di
         "input fields before the step (inline checks, one comparison each), and the typed results that the "
         "queries return by value. The sines and cosines of the inputs (two per WGS-84 position, shared by its "
         "position and its NED axes, three per set of Euler angles) are the same in both: "
-        f"{trig:,.0f} of the generated step's instructions.",
+        f"{trig:,.0f} of the generated step's instructions (glibc's `sincos`, which g++ calls for each `sin` and "
+        "`cos` of the same angle). An inline sine and cosine of our own (a Cody-Waite reduction and fdlibm's "
+        "polynomials) was tried and dropped: under one ulp, but 104 instructions per angle against glibc's "
+        "110, for 3% of the step.",
         "",
-        f"tf2 and KDL: in this run tf2::BufferCore takes {tf2 / ex:.1f}x and KDL {kdl / ex:.2f}x the time of the "
-        f"expert's hand-written code. A step 30x faster than tf2 would take {ns(tf2 / 30)} ns and one 3x faster "
-        f"than KDL {ns(kdl / 3)} ns: {reach} ({ns(ex)} ns), whose sines and cosines alone take about "
-        f"{trig / per_ns(ig, gen):,.0f} ns and the rest of its edge math (Euler matrices, ECEF positions, NED axes) "
-        f"about {(statements.get('edge_instructions', 0) or 0) / per_ns(ig, gen):,.0f} ns more (in the generated code's "
-        "profile). These two targets ask for a step "
-        "faster than the hand-written reference of the same work; the generated code matches that reference, and "
-        "beating it would take less arithmetic than the inputs themselves need (tf2) or a far leaner "
-        "composition than the expert's (KDL).",
+        f"tf2 and KDL: in this run tf2::BufferCore takes {tf2 / gen:.1f}x and KDL {kdl / gen:.2f}x the time of the "
+        f"generated step ({tf2 / ex:.1f}x and {kdl / ex:.2f}x that of the expert's code). A step 30x faster than tf2 "
+        f"would take {ns(tf2 / 30)} ns and one 3x faster than KDL {ns(kdl / 3)} ns; the generated step takes "
+        f"{ns(gen)} ns, of which the edge math (Euler matrices, ECEF positions, NED axes, with their sines and "
+        f"cosines) takes about {(statements.get('edge_instructions', 0) or 0) / per_ns(ig, gen) + trig / per_ns(ig, gen):,.0f} ns "
+        "(in the generated code's profile)."
+        + (" The tf2 target would need a step faster than that arithmetic leaves room for: the inputs' "
+           "conversions and the compositions that any implementation of the same queries must do." if tf2 / 30 < gen else ""),
     ]
     if lto:
         lg, le = lto["refueling/generated"]["cpu_time"], lto["refueling/eigen_expert"]["cpu_time"]
@@ -577,14 +585,16 @@ def scale_section(scale: dict, docs: Path) -> str:
                "`euler321` orientation), the others in `cartesian`, `spherical` or `cylindrical` with `identity`, "
                "`euler321` or `quaternion_wxyz` orientations; about 30% moving (position, orientation or both "
                "inputs); one query per frame (pose, position, sometimes of a point, or orientation) relative to a "
-               "random other frame, in that frame, the subject or a third one. It measures `worldc build` "
+               "random other frame, in that frame, the subject or a third one. It measures `worldc build --sources "
+               f"{scale.get('sources', 1)}` "
                "(CPU and wall time, peak RSS of the process), the generated code, `g++ " + scale["generated_flags"] +
-               " -c` of the generated .cpp (" + (f"killed after {scale['compile_timeout_s']:.0f} s of CPU time" if scale["compile_timeout_s"] > 0 else "no time limit") + "), and a step "
+               " -c` of the generated source files, one g++ per file at the same time as `make -j` would run them (" +
+               (f"each killed after {scale['compile_timeout_s']:.0f} s of CPU time" if scale["compile_timeout_s"] > 0 else "no time limit") + "), and a step "
                "(synchronize on inputs that change every step, then every query) from a driver the script writes "
-               "and compiles with -O2.")
+               "and compiles with -O2, and the instructions of a step (callgrind, inside the driver's step function).")
     out.append("")
     header = ["frames", "moving", "max depth", "worldc build [s CPU]", "worldc peak [MiB]", ".cpp [KiB]", ".hpp [KiB]",
-              "pose members", "compositions/step", "split functions", "g++ -O2 [s CPU]", "g++ peak [MiB]", "ns/step", "ns/composition"]
+              "pose members", "compositions/step", "split functions", "g++ -O2 [s CPU, all files]", "g++ -O2 [s wall, files at once]", "g++ peak [MiB]", "ns/step", "instructions/step", "ns/composition"]
     body = []
     for r in rows:
         g = r["gxx"]
@@ -596,7 +606,9 @@ def scale_section(scale: dict, docs: Path) -> str:
         comp = r["code"]["step_compositions"]
         body.append([f"{r['frames']:,}", f"{r['moving_frames']:,}", str(r["max_depth"]), f"{r['worldc']['cpu_s']:.2f}",
                      f"{r['worldc']['peak_mib']:.0f}", f"{r['code']['cpp_bytes'] / 1024:,.0f}", f"{r['code']['hpp_bytes'] / 1024:,.0f}",
-                     f"{r['code']['pose_members']:,}", f"{comp:,}", f"{r['code']['functions_split']:,}", gxx, f"{g['peak_mib']:.0f}", step_cell,
+                     f"{r['code']['pose_members']:,}", f"{comp:,}", f"{r['code']['functions_split']:,}", gxx,
+                     "n/a" if g["killed"] else f"{g['wall_s']:.1f}", f"{g['peak_mib']:.0f}", step_cell,
+                     f"{step['instructions_per_step']:,.0f}" if step and step.get("instructions_per_step") else "n/a",
                      f"{step['ns_per_step'] / comp:.0f}" if step and comp else "n/a"])
     out.append(table(header, body))
     out.append("")
@@ -621,7 +633,8 @@ def scale_section(scale: dict, docs: Path) -> str:
           ["compositions per step"] + growth(rows, lambda r: r["code"]["step_compositions"], 1000),
           ["g++ -O2 CPU time"] + growth(rows, lambda r: None if r["gxx"]["killed"] else r["gxx"]["cpu_s"], 10),
           ["g++ -O2 peak memory"] + growth(rows, lambda r: None if r["gxx"]["killed"] else r["gxx"]["peak_mib"], 300),
-          ["ns per step"] + growth(rows, lambda r: r["step"]["ns_per_step"] if r.get("step") else None, 1e5)]
+          ["ns per step"] + growth(rows, lambda r: r["step"]["ns_per_step"] if r.get("step") else None, 1e5),
+          ["instructions per step"] + growth(rows, lambda r: r["step"].get("instructions_per_step") if r.get("step") else None, 1e6)]
     out.append(table(["cost"] + [f"{a['frames']:,} -> {b['frames']:,}" if i else f"{a['frames']:,}"
                                  for i, (a, b) in enumerate(zip([rows[0]] + rows, rows))], ex))
     out.append("")
@@ -690,8 +703,9 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
             e = math.log(b["gxx"]["cpu_s"] / a["gxx"]["cpu_s"]) / math.log(b["frames"] / a["frames"])
             e_text = f" (exponent {e:.2f} from {a['frames']:,} to {b['frames']:,} frames)"
         out.append(f"{n}. **g++ -O2 of the generated code** (`templates/world.cpp.j2`, `templates/world.hpp.j2`, "
-                   "`compiler/plan.py`): " + "; ".join(cells) + e_text + ". Three effects made it super-linear and "
-                   "are avoided: one function per body (`View::View`, `View::step` and the checks are split into "
+                   "`compiler/plan.py`): " + "; ".join(cells) + e_text + " (CPU time of all the source files). Three "
+                   "effects made it super-linear and are avoided: one function per body (`Inputs::Inputs`, "
+                   "`View::View`, `View::step` and the checks are split into "
                    f"private member functions of at most {BODY_LIMIT} lines when longer); one class with tens of "
                    "thousands of members (g++ 12 parses a class in time quadratic in its members, and its "
                    "devirtualization analysis, `contains_polymorphic_type_p`, walks every member of the class of "
@@ -699,11 +713,18 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
                    f"{BLOCK_MEMBERS:,} live in base classes of {BLOCK_MEMBERS:,} each, which that walk skips); and inlined "
                    "compositions (measured by hand: g++ -O2 spends milliseconds on each inlined 3x3 composition, "
                    "against about 0.3 ms on a call, so the part functions are out of line, "
-                   "`runtime/src/transform.cpp`). What remains is about linear; measured by hand, about 0.3 ms per "
-                   "composition call, 0.5 to 0.8 ms per statement that assigns an Eigen expression (literals, sums, "
-                   "edges from inputs, inline checks) and 1 to 3 ms per query function (g++'s per-function pipeline "
-                   "at -O2, more with Eigen arithmetic in its body). Small worlds are not split: the examples' "
-                   "generated code is the same as without splitting.")
+                   "`runtime/src/transform.cpp`). For the same reason every statement that stores a computed value "
+                   "in a member is an out-of-line call that writes it (`worldc::rotation_from_euler321(e, R)`, "
+                   "`worldc::add_vectors(a, b, sum)`, ...), not an assignment of an Eigen value, and a query "
+                   "function computes with calls (`worldc::rotate`, `worldc::transform_point`), not an inline "
+                   "Eigen product (measured by hand on the 10,000-frame world: the single-file compile went from "
+                   "150 s to 127 s of CPU time with the first change and the split `Inputs::Inputs`). What "
+                   "remains is about linear: g++'s per-function pipeline at -O2 (a few milliseconds per query "
+                   "function), and per statement about 0.4 ms in the step and 1.5 ms in the constructor. "
+                   "`worldc build --sources N` cuts the definitions into N source files of about equal estimated "
+                   "compile time (`compiler/plan_sources.py`), which a parallel build compiles at once: here two, "
+                   "one per core. Small worlds are not split: the examples' generated code is one file, with its "
+                   "bodies whole.")
         n += 1
         per_query = ", ".join(f"{r['code']['step_compositions'] / max(1, r['queries']):.2f}" for r in rows)
         steps = [r for r in rows if r.get("step")]

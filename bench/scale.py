@@ -20,6 +20,7 @@ the machine may be shared, and wall time would count the other jobs' turns; wall
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import json
 import os
 import re
@@ -40,6 +41,7 @@ EIGEN_INCLUDE = Path("/usr/include/eigen3")
 CXX = os.environ.get("CXX", "g++")
 SEED = 1
 GENERATED_FLAGS = ["-std=c++98", "-O2"]  # as a user's g++ -O2; the runtime and the driver get the same
+SOURCES = 2  # worldc build --sources: one source file per core of the benchmark machine
 
 
 def group_usage(pgid: int) -> tuple[float, float]:
@@ -162,9 +164,9 @@ COMPOSITION = re.compile(r"worldc::(compose_rotations|compose_positions|rotate|r
                          r"|^\s*p_\w+ = -?p_\w+( [+-] p_\w+)?;")
 
 
-def code_stats(cpp: Path, hpp: Path) -> dict:
+def code_stats(cpps: list[Path], hpp: Path) -> dict:
     """Sizes and a count of the per-step work in the generated code (View::step and its parts)."""
-    text = cpp.read_text()
+    text = "\n".join(cpp.read_text() for cpp in cpps)
     header = hpp.read_text()
     step = "\n".join(_bodies(text, r"void View::step(?:_\d+_)?\(const Inputs& inputs\)"))
     statements = [line for line in step.splitlines() if line.strip().endswith(";") and not re.match(r"\s*step_\d+_\(", line)]
@@ -177,7 +179,7 @@ def code_stats(cpp: Path, hpp: Path) -> dict:
         elif re.match(r"worldc::\w+\(.*, \w+_\);$", line):
             computed.append(line.rsplit(", ", 1)[0])  # an in-place call: without the member it writes
     return {
-        "cpp_bytes": cpp.stat().st_size,
+        "cpp_bytes": sum(cpp.stat().st_size for cpp in cpps),
         "hpp_bytes": hpp.stat().st_size,
         "cpp_lines": text.count("\n"),
         "hpp_lines": header.count("\n"),
@@ -221,12 +223,13 @@ def measure(n: int, out: Path, runtime: list[Path], compile_timeout: float, step
     print(f"scale: {n} frames: worldc build", file=sys.stderr, flush=True)
 
     gen = folder / "generated"
-    build = run_measured([str(WORLDC), "build", str(world_file), "-o", str(gen)], timeout=600)
+    build = run_measured([str(WORLDC), "build", str(world_file), "-o", str(gen), "--sources", str(SOURCES)], timeout=600)
     if build["returncode"] != 0:
         sys.exit(f"scale: worldc build failed for {n} frames:\n{build['stderr']}")
     row["worldc"] = {k: build[k] for k in ("wall_s", "cpu_s", "peak_mib")}
-    cpp, hpp = gen / f"{world.name}.cpp", gen / f"{world.name}.hpp"
-    row["code"] = code_stats(cpp, hpp)
+    cpps = [gen / f"{world.name}.cpp"] + [gen / f"{world.name}_{k}.cpp" for k in range(2, SOURCES + 1)]
+    hpp = gen / f"{world.name}.hpp"
+    row["code"] = code_stats(cpps, hpp)
     small = out / "warmup.world"
     if not small.exists():
         small.write_text(synth.world_text(synth.make_world(10, SEED), SEED).replace("world synth10", "world warmup"))
@@ -236,13 +239,22 @@ def measure(n: int, out: Path, runtime: list[Path], compile_timeout: float, step
     limit = f"limit {compile_timeout:.0f} s CPU" if compile_timeout > 0 else "no limit"
     print(f"scale: {n} frames: g++ -O2 of the generated code ({limit})", file=sys.stderr, flush=True)
     include = ["-I", str(gen), "-I", str(RUNTIME_INCLUDE), "-isystem", str(EIGEN_INCLUDE)]
-    obj = folder / f"{world.name}.o"
-    # The limit is on CPU time (the machine may be shared), with a generous wall-clock backstop.
+    objs = [folder / (cpp.stem + ".o") for cpp in cpps]
+    # The source files at once, one g++ per core, as `make -j2` would. The limit is on each one's CPU
+    # time (the machine may be shared), with a generous wall-clock backstop.
     limited = compile_timeout > 0
-    cc = run_measured([CXX, *GENERATED_FLAGS, *include, "-c", str(cpp), "-o", str(obj)],
-                      timeout=4 * compile_timeout if limited else float("inf"),
-                      cpu_limit=compile_timeout if limited else float("inf"))
+    start = time.perf_counter()
+    with concurrent.futures.ThreadPoolExecutor(len(cpps)) as pool:
+        runs = list(pool.map(lambda job: run_measured([CXX, *GENERATED_FLAGS, *include, "-c", str(job[0]), "-o", str(job[1])],
+                                                      timeout=4 * compile_timeout if limited else float("inf"),
+                                                      cpu_limit=compile_timeout if limited else float("inf")),
+                             zip(cpps, objs)))
+    cc = {"wall_s": time.perf_counter() - start, "cpu_s": sum(r["cpu_s"] for r in runs),
+          "peak_mib": sum(r["peak_mib"] for r in runs), "killed": any(r["killed"] for r in runs),
+          "returncode": next((r["returncode"] for r in runs if r["returncode"] != 0), 0),
+          "stderr": "".join(r["stderr"] for r in runs)}
     row["gxx"] = {k: cc[k] for k in ("wall_s", "cpu_s", "peak_mib", "killed")}
+    row["gxx"]["per_file_cpu_s"] = [r["cpu_s"] for r in runs]
     row["gxx"]["flags"] = " ".join(GENERATED_FLAGS)
     if cc["killed"]:
         print(f"scale: {n} frames: g++ killed after {cc['cpu_s']:.0f} s CPU: no per-step measurement",
@@ -251,11 +263,11 @@ def measure(n: int, out: Path, runtime: list[Path], compile_timeout: float, step
         return row
     if cc["returncode"] != 0:
         sys.exit(f"scale: g++ failed for {n} frames:\n{cc['stderr'][-4000:]}")
-    row["gxx"]["object_bytes"] = obj.stat().st_size
+    row["gxx"]["object_bytes"] = sum(obj.stat().st_size for obj in objs)
 
     print(f"scale: {n} frames: driver", file=sys.stderr, flush=True)
     exe = folder / "driver"
-    dd = run_measured([CXX, "-std=c++11", "-O2", *include, str(driver), str(obj), *map(str, runtime), "-o", str(exe)],
+    dd = run_measured([CXX, "-std=c++11", "-O2", *include, str(driver), *map(str, objs), *map(str, runtime), "-o", str(exe)],
                       timeout=1800)
     if dd["returncode"] != 0:
         sys.exit(f"scale: driver build failed for {n} frames:\n{dd['stderr'][-4000:]}")
@@ -265,8 +277,23 @@ def measure(n: int, out: Path, runtime: list[Path], compile_timeout: float, step
         sys.exit(f"scale: driver failed for {n} frames:\n{run['stderr']}")
     values = dict(line.split() for line in run["stdout"].splitlines() if line.strip())
     row["step"] = {"ns_per_step": float(values["ns_per_step"]), "world_bytes": int(values["world_bytes"]),
-                   "flags": " ".join(GENERATED_FLAGS)}
+                   "flags": " ".join(GENERATED_FLAGS), "instructions_per_step": instructions_per_step(exe, folder)}
     return row
+
+
+def instructions_per_step(exe: Path, folder: Path) -> float | None:
+    """Instructions per step (callgrind, counting inside the driver's step function only): the work of a
+    step without the caches' say in it, so that its growth shows whether the time's is the code's doing.
+    With a timing budget of 0 the driver makes 1 + 5 * kTable = 41 steps. None without valgrind."""
+    if shutil.which("valgrind") is None:
+        return None
+    out = folder / "callgrind.out"
+    run = run_measured(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+                        "--toggle-collect=(anonymous namespace)::step*", str(exe), "0"], timeout=1800)
+    match = re.search(r"Collected : (\d+)", run["stderr"])
+    if run["returncode"] != 0 or match is None:
+        sys.exit(f"scale: callgrind of the driver failed:\n{run['stderr'][-4000:]}")
+    return int(match.group(1)) / (1 + 5 * synth.TABLE_STEPS)
 
 
 def exponents(rows: list[dict], key) -> list[float | None]:
@@ -294,6 +321,7 @@ def main(argv: list[str] | None = None) -> int:
         "seed": SEED,
         "compile_timeout_s": args.compile_timeout,
         "generated_flags": " ".join(GENERATED_FLAGS),
+        "sources": SOURCES,
         "rows": rows,
         "exponents": {
             "worldc_wall": exponents(rows, lambda r: r["worldc"]["wall_s"]),
@@ -302,6 +330,8 @@ def main(argv: list[str] | None = None) -> int:
             "gxx_cpu": exponents(rows, lambda r: None if r["gxx"]["killed"] else r["gxx"]["cpu_s"]),
             "worldc_cpu": exponents(rows, lambda r: r["worldc"]["cpu_s"]),
             "ns_per_step": exponents(rows, lambda r: r["step"]["ns_per_step"] if r.get("step") else None),
+            "instructions_per_step": exponents(
+                rows, lambda r: r["step"].get("instructions_per_step") if r.get("step") else None),
         },
     }
     (args.output / "results.json").write_text(json.dumps(result, indent=1) + "\n")

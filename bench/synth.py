@@ -22,6 +22,7 @@ MAX_DEPTH = 50
 CHAIN = 0.65
 MOVING = 0.3
 EARTH = "Earth"
+TABLE_STEPS = 8  # input sets in the driver's table, cycled
 
 
 @dataclass(frozen=True)
@@ -227,7 +228,7 @@ double cpu_seconds() {{
 template <class T>
 inline void escape(const T& value) {{ asm volatile("" : : "r"(&value) : "memory"); }}
 
-const int kTable = 8;
+const int kTable = {TABLE_STEPS};
 
 void fill(std::vector<{ns}::Inputs>& table) {{
     for (int k = 0; k < kTable; ++k) {{
