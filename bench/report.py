@@ -509,7 +509,7 @@ def step_statements(results: Path) -> dict[str, int]:
     count = lambda pattern: len(re.findall(pattern, body))  # noqa: E731
     return {"products": count(r"worldc::(compose_rotations|relative_rotation)\("),
             "vectors": count(r"worldc::(compose_positions|relative_position|rotate|rotate_back)\("),
-            "sums": count(r"\n\s*p_\w+ = p_\w+ [+-] p_\w+;"),
+            "sums": count(r"worldc::(add_vectors|subtract_vectors|negate_vector)\("),
             "checks": len(re.findall(r"worldc::check_\w+\(", text))}
 
 

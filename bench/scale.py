@@ -160,8 +160,8 @@ def _bodies(text: str, pattern: str) -> list[str]:
     return re.findall(r"\n" + pattern + r"\n\{\n(.*?)\n\}\n", text, re.S)
 
 
-COMPOSITION = re.compile(r"worldc::(compose_rotations|compose_positions|rotate|rotate_back|relative_rotation|relative_position)\("
-                         r"|^\s*p_\w+ = -?p_\w+( [+-] p_\w+)?;")
+COMPOSITION = re.compile(r"worldc::(compose_rotations|compose_positions|rotate|rotate_back|relative_rotation|relative_position"
+                         r"|add_vectors|subtract_vectors|negate_vector)\(")
 
 
 def code_stats(cpps: list[Path], hpp: Path) -> dict:

@@ -230,7 +230,6 @@ class Plan:
     frames: tuple[FramePlan, ...]
     wgs84_frames: tuple[FramePlan, ...]
     input_groups: tuple[InputGroup, ...]
-    input_defaults: tuple[Assignment, ...]
     input_columns: tuple[Column, ...]
     checks: tuple[Check, ...]
     constants: tuple[Member, ...]  # all of them, also when member_blocks declares them (and so on)
@@ -778,7 +777,6 @@ class _Planner:
             frames=tuple(frames),
             wgs84_frames=tuple(f for f in frames if f.wgs84),
             input_groups=tuple(groups),
-            input_defaults=tuple(defaults),
             input_columns=tuple(columns),
             checks=tuple(checks),
             constants=tuple(self.constants),

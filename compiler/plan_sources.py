@@ -45,14 +45,17 @@ def _all_units(plan) -> list[Unit]:
     def unit(kind, item, lines):
         return Unit(kind, item, FUNCTION_COST + LINE_COST.get(kind, 1) * lines)
 
-    def body(kind, b):
-        return [unit(kind, None, len(b.lines))] + [unit(f"{kind}_part" if kind != "view" else "construct_part", p, len(p.lines))
-                                                   for p in b.parts]
+    def body(kind, part_kind, b):
+        return [unit(kind, None, len(b.lines))] + [unit(part_kind, p, len(p.lines)) for p in b.parts]
 
-    return [*body("inputs", plan.inputs_body), *body("view", plan.constructor_body),
-            *(unit("query", q, len(q.body)) for q in plan.queries), *body("step", plan.step_body),
+    return [*body("inputs", "inputs_part", plan.inputs_body), *body("view", "construct_part", plan.constructor_body),
+            *(unit("query", q, len(q.body)) for q in plan.queries), *body("step", "step_part", plan.step_body),
             unit("world", None, len(plan.check_body.lines) + 10),
             *(unit("check_part", p, len(p.lines)) for p in plan.check_body.parts)]
+
+
+# The units that use the anonymous namespace's data.
+USES_DATA = ("view", "construct_part")
 
 
 def sources(plan, stem: str, count: int) -> tuple[SourceFile, ...]:
@@ -61,9 +64,11 @@ def sources(plan, stem: str, count: int) -> tuple[SourceFile, ...]:
     files so far hold their share of the total cost."""
     units = _all_units(plan)
     has_data = bool(plan.wind_data or plan.aeros)
-    pin = count > 1 and has_data
-    pinned = [u for u in units if pin and u.kind in ("view", "construct_part")]
-    rest = [u for u in units if not (pin and u.kind in ("view", "construct_part"))]
+    def pinned_first(u: Unit) -> bool:
+        return count > 1 and has_data and u.kind in USES_DATA
+
+    pinned = [u for u in units if pinned_first(u)]
+    rest = [u for u in units if not pinned_first(u)]
     total = sum(u.cost for u in units)
     files: list[list[Unit]] = [pinned]
     done = sum(u.cost for u in pinned)

@@ -4,7 +4,7 @@
 // world, and g++ -O2 takes milliseconds to optimize each one inlined (about 3 ms, against microseconds
 // for a call: a 10,000-frame world would take many minutes to compile), while a call costs about a
 // tenth of a 3x3 product.  The 3x3 products are Eigen column expressions (vectorized); the vector
-// ones are written out on the coefficients, every result computed before the first is stored (the
+// ones share one loop on the coefficients, every result computed before the first is stored (the
 // output does not alias an input, but the compiler cannot know it).
 #include <worldc/transform.hpp>
 
@@ -23,55 +23,48 @@ void relative_rotation(const Mat3& R_l_b, const Mat3& R_l_a, Mat3& R_b_a) {
   R_b_a.col(2) = R_b_l.col(0) * R_l_a(0, 2) + R_b_l.col(1) * R_l_a(1, 2) + R_b_l.col(2) * R_l_a(2, 2);
 }
 
+namespace {
+
+// Entry i of offset + M (x, y, z) (offset added first, or left out when null), M = R or, when
+// kTransposed, R^T; R's data is column-major, r[i + 3 j] = R(i, j).
+template <bool kTransposed>
+inline double entry(const double* r, int i, double x, double y, double z, const double* offset) {
+  const double* m = r + (kTransposed ? 3 * i : i);  // M(i, 0)
+  const int across = kTransposed ? 1 : 3;           // from M(i, j) to M(i, j + 1)
+  double s = m[0] * x;
+  if (offset) s = offset[i] + s;
+  s += m[across] * y;
+  return s + m[2 * across] * z;
+}
+
+// result = offset + M (x, y, z), every entry computed before the first is stored.
+template <bool kTransposed>
+inline void product(const Mat3& R, double x, double y, double z, const double* offset, Vec3& result) {
+  const double* r = R.data();
+  const double u0 = entry<kTransposed>(r, 0, x, y, z, offset);
+  const double u1 = entry<kTransposed>(r, 1, x, y, z, offset);
+  const double u2 = entry<kTransposed>(r, 2, x, y, z, offset);
+  double* out = result.data();
+  out[0] = u0;
+  out[1] = u1;
+  out[2] = u2;
+}
+}  // namespace
+
 void rotate(const Mat3& R_a_b, const Vec3& v_b, Vec3& v_a) {
-  const double* r = R_a_b.data();
-  const double* v = v_b.data();
-  const double u0 = r[0] * v[0] + r[3] * v[1] + r[6] * v[2];
-  const double u1 = r[1] * v[0] + r[4] * v[1] + r[7] * v[2];
-  const double u2 = r[2] * v[0] + r[5] * v[1] + r[8] * v[2];
-  double* u = v_a.data();
-  u[0] = u0;
-  u[1] = u1;
-  u[2] = u2;
+  product<false>(R_a_b, v_b(0), v_b(1), v_b(2), 0, v_a);
 }
 
 void rotate_back(const Mat3& R_a_b, const Vec3& v_a, Vec3& v_b) {
-  const double* r = R_a_b.data();
-  const double* v = v_a.data();
-  const double u0 = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
-  const double u1 = r[3] * v[0] + r[4] * v[1] + r[5] * v[2];
-  const double u2 = r[6] * v[0] + r[7] * v[1] + r[8] * v[2];
-  double* u = v_b.data();
-  u[0] = u0;
-  u[1] = u1;
-  u[2] = u2;
+  product<true>(R_a_b, v_a(0), v_a(1), v_a(2), 0, v_b);
 }
 
 void compose_positions(const Vec3& p_a_b, const Mat3& R_a_b, const Vec3& p_b_c, Vec3& p_a_c) {
-  const double* p = p_a_b.data();
-  const double* r = R_a_b.data();
-  const double* v = p_b_c.data();
-  const double u0 = p[0] + r[0] * v[0] + r[3] * v[1] + r[6] * v[2];
-  const double u1 = p[1] + r[1] * v[0] + r[4] * v[1] + r[7] * v[2];
-  const double u2 = p[2] + r[2] * v[0] + r[5] * v[1] + r[8] * v[2];
-  double* u = p_a_c.data();
-  u[0] = u0;
-  u[1] = u1;
-  u[2] = u2;
+  product<false>(R_a_b, p_b_c(0), p_b_c(1), p_b_c(2), p_a_b.data(), p_a_c);
 }
 
 void relative_position(const Mat3& R_l_b, const Vec3& p_l_b, const Vec3& p_l_a, Vec3& p_b_a) {
-  const double* r = R_l_b.data();
-  const double* b = p_l_b.data();
-  const double* a = p_l_a.data();
-  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
-  const double u0 = r[0] * x + r[1] * y + r[2] * z;
-  const double u1 = r[3] * x + r[4] * y + r[5] * z;
-  const double u2 = r[6] * x + r[7] * y + r[8] * z;
-  double* u = p_b_a.data();
-  u[0] = u0;
-  u[1] = u1;
-  u[2] = u2;
+  product<true>(R_l_b, p_l_a(0) - p_l_b(0), p_l_a(1) - p_l_b(1), p_l_a(2) - p_l_b(2), 0, p_b_a);
 }
 
 void add_vectors(const Vec3& a, const Vec3& b, Vec3& sum) { sum = a + b; }

@@ -22,25 +22,13 @@
 
 namespace {
 
-using aero_test::coefficients;
-using aero_test::Coefficients;
-using aero_test::elliptic_wing;
-using aero_test::freestream;
-using aero_test::kDeg;
-using aero_test::kPi;
-using aero_test::rectangular_wing;
-using aero_test::Wing;
+using namespace aero_test;  // the shared wings and flight condition (wings.hpp)
 using worldc::Twist;
 using worldc::Vec3;
 using worldc::aero::default_stations;
 using worldc::aero::fixed_wake;
 using worldc::aero::LiftingLine;
 using worldc::aero::SurfaceSpec;
-
-using aero_test::kAlpha;
-using aero_test::kDensity;
-using aero_test::kSpan;
-using aero_test::kSpeed;
 
 enum Kind {
   elliptic_rolling,

@@ -17,13 +17,7 @@
 
 namespace {
 
-using aero_test::coefficients;
-using aero_test::Coefficients;
-using aero_test::freestream;
-using aero_test::kDeg;
-using aero_test::kPi;
-using aero_test::rectangular_wing;
-using aero_test::Wing;
+using namespace aero_test;  // the shared wings and flight condition (wings.hpp)
 using worldc::Twist;
 using worldc::Vec3;
 using worldc::Wrench;
@@ -34,11 +28,6 @@ using worldc::aero::LiftingLine;
 using worldc::aero::Loads;
 using worldc::aero::Section;
 using worldc::aero::SurfaceSpec;
-
-using aero_test::kAlpha;
-using aero_test::kDensity;
-using aero_test::kSpan;
-using aero_test::kSpeed;
 
 // The wing moving at V (cos alpha, 0, sin alpha) relative to the Earth: the air meets it at
 // freestream(V, alpha) in calm air.

@@ -19,9 +19,7 @@
 
 namespace {
 
-using aero_test::freestream;
-using aero_test::kDeg;
-using aero_test::kPi;
+using namespace aero_test;  // the shared wings and flight condition (wings.hpp)
 using counting_new::escape;
 using worldc::Twist;
 using worldc::Vec3;
