@@ -18,6 +18,8 @@ from pathlib import Path
 
 import jinja2
 
+from . import printed
+
 TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
 
 
@@ -42,10 +44,21 @@ def render(template: str, **context) -> str:
 
 def emit_world(plan) -> dict[str, str]:
     """The header and the source files of one world."""
-    files = {plan.header: render("world.hpp.j2", plan=plan)}
-    for source in plan.sources:
-        files[source.name] = render("world.cpp.j2", plan=plan, source=source)
+    text = printed.world(plan)
+    files = {plan.header: render("world.hpp.j2", plan=text)}
+    for source in text.sources:
+        files[source.name] = render("world.cpp.j2", plan=text, source=source)
     return files
+
+
+def emit_driver(plan) -> str:
+    """The program behind `worldc run`: the world's CSV columns and query calls for the runtime's driver."""
+    return render("driver.cpp.j2", plan=printed.world(plan))
+
+
+def emit_graph(plan) -> str:
+    """The pose and twist trees in Graphviz's language."""
+    return render("graph.dot.j2", plan=printed.world(plan))
 
 
 class OutputError(Exception):

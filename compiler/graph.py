@@ -21,7 +21,7 @@ def check_output(output: Path) -> None:
 
 
 def write_graph(world_plan, output: Path) -> None:
-    text = emit.render("graph.dot.j2", plan=world_plan)
+    text = emit.emit_graph(world_plan)
     suffix = output.suffix.lower()
     if suffix == ".dot":
         emit.write_bytes(output, text.encode("ascii"))

@@ -138,7 +138,7 @@ def write_driver(folder: Path) -> Path:
     files = emit.emit_world(plan)
     # The driver's helpers are in an unnamed namespace: a world's namespace of the same name would make
     # their unqualified uses ambiguous. Made global here, they collide with a namespace line of the probe.
-    driver = emit.render("driver.cpp.j2", plan=plan)
+    driver = emit.emit_driver(plan)
     if driver.count("\nnamespace {\n") != 1 or driver.count("\n}  // namespace\n") != 1:
         raise RuntimeError("templates/driver.cpp.j2 no longer has one unnamed namespace: update write_driver")
     files["main.cpp"] = driver.replace("\nnamespace {\n", "\n").replace("\n}  // namespace\n", "\n")

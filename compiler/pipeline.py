@@ -91,5 +91,5 @@ def check_world(path: str) -> Result:
     result, world_plan = plan_world(path)
     if world_plan is not None:
         emit.emit_world(world_plan)
-        emit.render("graph.dot.j2", plan=world_plan)
+        emit.emit_graph(world_plan)
     return result

@@ -25,33 +25,37 @@ import heapq
 from dataclasses import dataclass
 from typing import Callable
 
-from . import cpp, domains, model, plan_aero, plan_sources, plan_wind
+from . import domains, model, plan_aero, plan_sources, plan_wind
 from .model import ROOT
+from .plan_ir import (MAT3, TWIST, VEC3, Assign, Binary, Braced, Call, Comment, Declare, Do, Element, Field,
+                      FrameTag, Input, Integer, Local, Loop, Make, Member, Method, Number, Param, Return, Store,
+                      T, Text, Transposed, Type, UnlessOk, Variable, Word, Zero, Invoke, lines as statement_lines, reads_inputs, walk)
 
 INPUT_TYPES = {
-    "cartesian": "worldc::Cartesian",
-    "spherical": "worldc::Spherical",
-    "cylindrical": "worldc::Cylindrical",
-    "wgs84": "worldc::Geodetic",
-    "euler321": "worldc::Euler321",
-    "quaternion_wxyz": "worldc::Quaternion",
+    "cartesian": "Cartesian",
+    "spherical": "Spherical",
+    "cylindrical": "Cylindrical",
+    "wgs84": "Geodetic",
+    "euler321": "Euler321",
+    "quaternion_wxyz": "Quaternion",
 }
 TO_VEC3 = {
-    "cartesian": "worldc::to_vec3",
-    "spherical": "worldc::cartesian_from_spherical",
-    "cylindrical": "worldc::cartesian_from_cylindrical",
-    "wgs84": "worldc::ecef_from_geodetic",
+    "cartesian": "to_vec3",
+    "spherical": "cartesian_from_spherical",
+    "cylindrical": "cartesian_from_cylindrical",
+    "wgs84": "ecef_from_geodetic",
 }
 MAKE = {
-    "cartesian": "worldc::cartesian",
-    "spherical": "worldc::spherical",
-    "cylindrical": "worldc::cylindrical",
-    "wgs84": "worldc::geodetic",
-    "euler321": "worldc::euler321",
-    "quaternion_wxyz": "worldc::quaternion",
+    "cartesian": "cartesian",
+    "spherical": "spherical",
+    "cylindrical": "cylindrical",
+    "wgs84": "geodetic",
+    "euler321": "euler321",
+    "quaternion_wxyz": "quaternion",
 }
 UNIT_OF_KIND = {"length": "m", "angle": "rad", "dimensionless": "1", "velocity": "m/s", "angular_velocity": "rad/s"}
-_ZERO = "worldc::Vec3::Zero()"
+_ZERO = Zero(VEC3)
+_ONE = Zero(MAT3)  # the identity
 # A function body longer than this many lines is split into private member functions of at most about
 # as many, called in order: g++ -O2 takes time super-linear in the size of one function (points-to
 # analysis, IPA), linear in the number of bounded ones. Small worlds' bodies stay whole.
@@ -61,15 +65,12 @@ BODY_LIMIT = 250
 # with a pointer argument (g++ 12, contains_polymorphic_type_p), but skips base classes: a section of
 # the View with more members than this keeps them in base classes of this many members each.
 BLOCK_MEMBERS = 1000
-_ONE = "worldc::Mat3::Identity()"
-MAT3 = "worldc::Mat3"
-VEC3 = "worldc::Vec3"
 
 
 @dataclass(frozen=True)
 class FramePlan:
     name: str
-    tag: str  # C++ type in namespace frame
+    tag: FrameTag
     summary: str  # what the frame is, for the tag comment and the graph
     pose_parent: str
     twist_parent: str
@@ -79,36 +80,20 @@ class FramePlan:
 
 
 @dataclass(frozen=True)
-class Field:
-    """One member of a per-frame input struct."""
-
-    cpp_type: str
-    name: str
-    comment: str
-
-
-@dataclass(frozen=True)
 class InputGroup:
     frame: str
-    fields: tuple[Field, ...]
+    fields: tuple[Variable, ...]
 
 
 @dataclass(frozen=True)
 class Column:
-    """One scalar of run's CSV and describe's listing; `expr` reads or writes it in the driver."""
+    """One scalar of run's CSV and describe's listing; `read` is where the driver reads or writes it."""
 
     name: str
     unit: str
     description: str
-    expr: str
-    check: str = ""  # query arguments: the call that validates the value (inputs: Plan.checks)
-
-
-@dataclass(frozen=True)
-class Member:
-    cpp_type: str
-    name: str
-    comment: str
+    read: object  # an expression: an Input, a driver variable's field, or an accessor of the result 'r'
+    check: Call | None = None  # query arguments: the call that validates the value (inputs: Plan.checks)
 
 
 @dataclass(frozen=True)
@@ -117,10 +102,19 @@ class MemberBlock:
     name them as its own)."""
 
     type: str
-    members: tuple[Member, ...]
+    members: tuple[Variable, ...]
 
 
-def _blocks(members: list[Member], section: str) -> tuple[MemberBlock, ...]:
+@dataclass(frozen=True)
+class Section:
+    """A titled group of the View's members, declared in the View itself unless held by blocks."""
+
+    title: str
+    members: tuple[Variable, ...]
+    blocked: bool = False
+
+
+def _blocks(members: list[Variable], section: str) -> tuple[MemberBlock, ...]:
     """() when the section fits in the View itself, else all its members in blocks."""
     if len(members) <= BLOCK_MEMBERS:
         return ()
@@ -128,44 +122,29 @@ def _blocks(members: list[Member], section: str) -> tuple[MemberBlock, ...]:
                  for k in range(0, len(members), BLOCK_MEMBERS))
 
 
-@dataclass(frozen=True)
-class Assignment:
-    """One statement: `target = value`, or, when `in_place`, the call `value` that writes `target`
-    through its last argument (or a statement without a single target when `target` is empty)."""
-
-    target: str
-    value: str
-    comment: str = ""
-    in_place: bool = False
-
-    @property
-    def statement(self) -> str:
-        return self.value if self.in_place or not self.target else f"{self.target} = {self.value}"
+def _stored(member, function: str, *args) -> Store:
+    """`function(args)` written into `member` through its last argument. The runtime has an out-of-line,
+    in-place form of each function whose result generated code stores in a member: `R = f(x)` makes g++
+    -O2 inline Eigen's assignment at each such line, about half of the time it takes to compile the
+    constants of a large world."""
+    return Store(member if not isinstance(member, str) else Member(member), Call(function, tuple(args)))
 
 
-def _stored(member: str, call: str) -> Assignment:
-    """`call` (without its closing parenthesis) completed with `member` as its out-parameter. The runtime
-    has an out-of-line, in-place form of each function whose result generated code stores in a member:
-    `R = f(x)` makes g++ -O2 inline Eigen's assignment at each such line, about half of the time it
-    takes to compile the constants of a large world."""
-    return Assignment(member, f"{call}, {member})", in_place=True)
-
-
-def _literal_position(kind: str, values) -> str:
-    """The in-place call (for `_stored`) that writes a constant position given in `kind` coordinates."""
-    return f"{TO_VEC3[kind]}({MAKE[kind]}({', '.join(cpp.double(v) for v in values)})"
+def _literal_position(kind: str, values) -> tuple[str, Call]:
+    """The function and argument (for `_stored`) that give a constant position in `kind` coordinates."""
+    return TO_VEC3[kind], Call(MAKE[kind], tuple(Number(v) for v in values))
 
 
 @dataclass(frozen=True)
 class Check:
-    call: str
-    setup: tuple[str, ...] = ()  # statements before the call (its local arrays)
+    call: Call
+    setup: tuple = ()  # statements before the call (its local arrays)
 
 
 @dataclass(frozen=True)
 class EdgeUpdate:
     frame: str
-    assignments: tuple[Assignment, ...]
+    statements: tuple
 
 
 @dataclass(frozen=True)
@@ -173,59 +152,59 @@ class BodyPart:
     """A private member function that holds one consecutive part of a long function body."""
 
     name: str
-    lines: tuple[str, ...]
+    statements: tuple
     reads_inputs: bool
 
 
 @dataclass(frozen=True)
 class Body:
     """The statements of one generated function (View::View, View::step, World::synchronize's checks),
-    comments included, without indentation: all of them, or, when split, the calls of its `parts`."""
+    comments included: all of them, or, when split, the calls of its `parts`."""
 
-    lines: tuple[str, ...]
+    statements: tuple
     parts: tuple[BodyPart, ...] = ()
 
 
-def _body(groups: list[list[str]], name: str, call: str, limit: int = BODY_LIMIT) -> Body:
+def _body(groups: list[list], name: str, args: tuple, limit: int = BODY_LIMIT) -> Body:
     """`groups` (statements that stay together: a frame's update, a wind field's lines, a loop) as one
     body, or split into parts `NAME_1_`, `NAME_2_`, ... of at most `limit` lines (or one group)."""
-    lines = [line for group in groups for line in group]
-    if len(lines) <= limit:
-        return Body(tuple(lines))
-    chunks: list[list[str]] = [[]]
+    statements = [s for group in groups for s in group]
+    if sum(statement_lines(s) for s in statements) <= limit:
+        return Body(tuple(statements))
+    chunks: list[list] = [[]]
+    size = 0
     for group in groups:
-        if chunks[-1] and len(chunks[-1]) + len(group) > limit:
+        group_size = sum(statement_lines(s) for s in group)
+        if chunks[-1] and size + group_size > limit:
             chunks.append([])
+            size = 0
         chunks[-1].extend(group)
-    parts = tuple(BodyPart(f"{name}_{k}_", tuple(chunk), any("inputs." in line for line in chunk))
-                  for k, chunk in enumerate(chunks, start=1))
-    return Body(tuple(f"{part.name}({call});" for part in parts), parts)
+        size += group_size
+    parts = tuple(BodyPart(f"{name}_{k}_", tuple(chunk), reads_inputs(chunk)) for k, chunk in enumerate(chunks, start=1))
+    return Body(tuple(Do(Invoke(part.name, args)) for part in parts), parts)
 
 
 @dataclass(frozen=True)
 class QueryPlan:
     name: str
     description: str  # the query in words, for the comment
-    return_type: str
+    return_type: Type | None  # None: void (an array query writes its results)
     typedef: str  # NAME_type
-    parameter: str  # '' or 'const worldc::Point<frame::A>& at'
-    body: tuple[str, ...]
-    argument_variables: tuple[Field, ...]  # run: the structs the argument columns fill
+    parameters: tuple[Param, ...]
+    body: tuple
+    argument_variables: tuple[Variable, ...]  # run: the structs the argument columns fill
     argument_columns: tuple[Column, ...]  # run: CSV columns that build the arguments
-    argument_expr: str  # run: the C++ arguments of the call ('' when none)
-    output_columns: tuple[Column, ...]  # run: expressions on the result variable 'r'
+    arguments: tuple  # run: the arguments of the call
+    output_columns: tuple[Column, ...]  # run: accessors of the result variable 'r'
     checked: bool = False  # the query validates its arguments into its last parameter, a worldc::Status&
-    element_type: str = ""  # an array query ('at points'): the type of each of its results
+    element_type: Type | None = None  # an array query ('at points'): the type of each of its results
+    note: str = ""  # why the query reads a member named after other frames than its own
 
     @property
-    def argument_checks(self) -> tuple[str, ...]:
+    def argument_checks(self) -> tuple[Call, ...]:
         """run: the checks of the argument columns that only run has (the coordinates of a point not given
         as Cartesian), before the query is called; the query checks the arguments it receives itself."""
         return tuple(c.check for c in self.argument_columns if c.check)
-
-    @property
-    def declared_type(self) -> str:
-        return self.typedef or self.return_type
 
 
 @dataclass(frozen=True)
@@ -236,22 +215,21 @@ class Plan:
     regenerate: str  # the command that regenerates these files
     header: str
     source: str
-    guard: str
     frames: tuple[FramePlan, ...]
     wgs84_frames: tuple[FramePlan, ...]
     input_groups: tuple[InputGroup, ...]
     input_columns: tuple[Column, ...]
     checks: tuple[Check, ...]
-    constants: tuple[Member, ...]  # all of them, also when member_blocks declares them (and so on)
-    constant_init: tuple[Assignment, ...]
-    edges: tuple[Member, ...]
+    constants: tuple[Variable, ...]  # all of them, also when member_blocks declares them (and so on)
+    constant_init: tuple
+    edges: tuple[Variable, ...]
     edge_updates: tuple[EdgeUpdate, ...]
-    composites: tuple[Member, ...]
-    composite_updates: tuple[Assignment, ...]
-    query_members: tuple[Member, ...]
-    query_updates: tuple[Assignment, ...]
-    twists: tuple[Member, ...]
-    twist_updates: tuple[Assignment, ...]
+    composites: tuple[Variable, ...]
+    composite_updates: tuple
+    query_members: tuple[Variable, ...]
+    query_updates: tuple
+    twists: tuple[Variable, ...]
+    twist_updates: tuple
     winds: tuple[plan_wind.WindBinding, ...]
     aeros: tuple[plan_aero.AeroBinding, ...]
     surfaces: tuple[plan_aero.SurfacePlan, ...]
@@ -259,7 +237,8 @@ class Plan:
     includes: tuple[str, ...]
     queries: tuple[QueryPlan, ...]
     member_blocks: tuple[MemberBlock, ...]  # base classes of the View (large worlds only)
-    view_members: tuple[tuple[Member, ...], ...]  # constants, edges, composites, query members, twists declared in the View itself
+    sections: tuple[Section, ...]  # the View's members by section, in the order declared
+    initializers: tuple[tuple[str, object], ...]  # (member, argument) of the View's initializer list
     inputs_body: Body  # Inputs::Inputs: the fields' defaults
     constructor_body: Body  # View::View
     step_body: Body  # View::step
@@ -268,21 +247,16 @@ class Plan:
 
     @property
     def step_reads_inputs(self) -> bool:
-        """Whether View::step reads its argument (if not, the template marks it unused)."""
-        return bool(self.step_body.parts) or any("inputs." in line for line in self.step_body.lines)
-
-    @property
-    def member_initializers(self) -> str:
-        return ", ".join([f"{w.member}({w.initializer})" for w in self.winds if w.initializer]
-                         + [f"{a.member}({a.initializer})" for a in self.aeros])
+        """Whether View::step reads its argument (if not, it is marked unused)."""
+        return reads_inputs(self.step_body.statements)
 
 
 class _Part:
-    """The rotation R (a Mat3) or the position p (a Vec3) of a planned pose, in C++: a member, or an
-    expression on one. A planned part is computed only if something reads `expr`: the first read adds
-    its member and statement (after those of the parts it reads, which it reads first)."""
+    """The rotation R (a Mat3) or the position p (a Vec3) of a planned pose: a member, or an expression
+    on one (its transpose). A planned part is computed only if something reads `expr`: the first read
+    adds its member and statement (after those of the parts it reads, which it reads first)."""
 
-    def __init__(self, frames: tuple[str, str], constant: bool, expr: str = "", make: Callable[[], str] | None = None,
+    def __init__(self, frames: tuple[str, str], constant: bool, expr=None, make: Callable[[], object] | None = None,
                  inputs: tuple[_Part, ...] = ()) -> None:
         self.frames = frames  # (reference, frame): R_reference_frame or p_reference_frame, the name of a member of it
         self.constant = constant
@@ -291,14 +265,14 @@ class _Part:
         self._inputs = inputs
 
     @property
-    def expr(self) -> str:
-        if not self._expr:
+    def expr(self):
+        if self._expr is None:
             # Make the unread inputs first, depth first and in order, with a stack of our own: a chain of
             # parts is as long as the pose tree is deep (10,000 frames), far beyond Python's recursion limit.
             stack = [self]
             while stack:
                 part = stack[-1]
-                unread = next((p for p in part._inputs if not p._expr), None)
+                unread = next((p for p in part._inputs if p._expr is None), None)
                 if unread is not None:
                     stack.append(unread)
                     continue
@@ -327,36 +301,49 @@ class _Pose:
 _IDENTITY = _Pose(None, None)
 
 
-def _transposed(expr: str) -> str:
-    return expr[: -len(".transpose()")] if expr.endswith(".transpose()") else f"{expr}.transpose()"
+def _transposed(expr):
+    return expr.of if isinstance(expr, Transposed) else Transposed(expr)
 
 
-def _apply(pose: _Pose, x: str) -> str:
-    """C++ for R x + p: the coordinates in the reference of a point given as `x` in the frame."""
+def _rotated(R, vector):
+    """R * vector, or the vector itself when R is None (the same axes)."""
+    return vector if R is None else Binary("*", R, vector)
+
+
+def _apply(pose: _Pose, x):
+    """R x + p: the coordinates in the reference of a point given as `x` in the frame."""
     if pose.R is None:
-        return x if pose.p is None else f"{pose.p.expr} + {x}"
-    rotated = f"{pose.R.expr} * {x}"
-    return rotated if pose.p is None else f"{rotated} + {pose.p.expr}"
+        return x if pose.p is None else Binary("+", pose.p.expr, x)
+    rotated = Binary("*", pose.R.expr, x)
+    return rotated if pose.p is None else Binary("+", rotated, pose.p.expr)
 
 
-def _called(prefix: str, expr: str) -> str:
-    """`prefix` ('', 'R * ' or 'R.transpose() * ') applied to `expr` as a runtime call: what query
-    functions use (an inline Eigen product in each of thousands of them is slow to compile)."""
-    if not prefix:
+def _called(R, expr):
+    """R applied to `expr` as a runtime call: what query functions use (an inline Eigen product in each of
+    thousands of them is slow to compile)."""
+    if R is None:
         return expr
-    R = prefix[: -len(" * ")]
-    if R.endswith(".transpose()"):
-        return f"worldc::rotate_back({R[: -len('.transpose()')]}, {expr})"
-    return f"worldc::rotate({R}, {expr})"
+    if isinstance(R, Transposed):
+        return Call("rotate_back", (R.of, expr))
+    return Call("rotate", (R, expr))
 
 
-def _applied(pose: _Pose, x: str) -> str:
+def _applied(pose: _Pose, x):
     """`_apply` as a runtime call, for query functions (see `_called`)."""
     if pose.R is None:
-        return x if pose.p is None else f"worldc::translate_point({pose.p.expr}, {x})"
+        return x if pose.p is None else Call("translate_point", (pose.p.expr, x))
     if pose.p is None:
-        return f"worldc::rotate({pose.R.expr}, {x})"
-    return f"worldc::transform_point({pose.R.expr}, {pose.p.expr}, {x})"
+        return Call("rotate", (pose.R.expr, x))
+    return Call("transform_point", (pose.R.expr, pose.p.expr, x))
+
+
+def check_call(domain: str, expr, element: str, field: str) -> Call:
+    """The check of `expr` against `domain` (compiler/domains.py) that records (element, field) in `status`
+    when it fails: NaN and infinities as not finite, a finite value outside as out of its domain."""
+    d = domains.DOMAINS[domain]
+    if domain == "latitude":  # its own code, latitude_out_of_range
+        return Call("check_latitude", (expr, Text(element), Text(field), Local("status")))
+    return Call("check_within", (expr, Number(d.low), Number(d.high), Text(element), Text(field), Text(d.text), Local("status")))
 
 
 def plan(world: model.Model, source_path: str, regenerate: str, sources: int = 1) -> Plan:
@@ -384,12 +371,12 @@ class _Planner:
             last = self.jumps[-1]
             self.jumps.append({name: last[above] for name, above in last.items()})
         self.used_names: set[str] = set()
-        self.constants: list[Member] = []
-        self.constant_init: list[Assignment] = []
-        self.composites: list[Member] = []
-        self.composite_updates: list[Assignment] = []
-        self.query_members: list[Member] = []
-        self.query_updates: list[Assignment] = []
+        self.constants: list[Variable] = []
+        self.constant_init: list = []
+        self.composites: list[Variable] = []
+        self.composite_updates: list = []
+        self.query_members: list[Variable] = []
+        self.query_updates: list = []
         self.chains: dict[tuple[str, str], _Pose] = {}
         self.fixed: dict[tuple[str, str], _Pose] = {}
         self.relatives: dict[tuple[str, str], _Pose] = {}
@@ -397,18 +384,54 @@ class _Planner:
         self.edge_poses: dict[str, _Pose] = {}
         self.relative_rotations: dict[tuple[_Part, _Part], _Part] = {}
         self.operations: dict[tuple, _Part] = {}
-        self.twist_members: list[Member] = []
-        self.twist_updates: list[Assignment] = []
-        self.twist_memo: dict[tuple[str, str], str | None] = {}
+        self.twist_members: list[Variable] = []
+        self.twist_updates: list = []
+        self.twist_memo: dict[tuple[str, str], Member | None] = {}
         self.earth = world.earth_frame()
-        self.motion_constants: dict[tuple[str, str], str] = {}
+        self.motion_constants: dict[tuple[str, str], Member] = {}
+        self.keys: dict[str, tuple] = {}  # member name: its place in its section (see _in_source_order)
+        self.positions = {f.name: k for k, f in enumerate(self._tree_order())}
+        self.query_positions = {q.name: k for k, q in enumerate(world.queries)}
 
     # --- names and trees ----------------------------------------------------------------------------
-    def _member(self, members: list[Member], cpp_type: str, base: str, comment: str) -> str:
-        """A new member of a section of the View, named after `base`."""
+    def _member(self, members: list[Variable], type_: Type, base: str, comment: str, key: tuple = ()) -> Member:
+        """A new member of a section of the View, named after `base`. `key` orders it in its section (see
+        `_in_source_order`); it depends only on what the member is, never on when it was first needed."""
         name = self._name(base)
-        members.append(Member(cpp_type, name, comment))
-        return name
+        members.append(Variable(type_, name, comment))
+        self.keys[name] = key
+        return Member(name)
+
+    def _position(self, frame: str) -> int:
+        """A frame's place in the update order (parents first, then the file's order); RootFrame is -1."""
+        return self.positions.get(frame, -1)
+
+    def _in_source_order(self, members: list[Variable], statements: list) -> tuple[list[Variable], list]:
+        """A section's members (each written by the statement at the same index) ordered by their keys,
+        every statement after those of the members it reads. A member's key names the frames or the query
+        it belongs to, so that adding a frame or a query to a world only adds lines to its code: the
+        order of the others does not depend on which query first needed them (a priority topological
+        sort keeps the relative order of the old members when new ones that they do not read are added)."""
+        index = {m.name: k for k, m in enumerate(members)}
+        readers: list[list[int]] = [[] for _ in members]
+        waiting = [0] * len(members)
+        for k, statement in enumerate(statements):
+            reads = {n.name for n in walk(statement) if isinstance(n, Member) and n.name in index and n.name != members[k].name}
+            waiting[k] = len(reads)
+            for name in reads:
+                readers[index[name]].append(k)
+        ready = [(self.keys[m.name], k) for k, m in enumerate(members) if not waiting[k]]
+        heapq.heapify(ready)
+        order = []
+        while ready:
+            _, k = heapq.heappop(ready)
+            order.append(k)
+            for reader in readers[k]:
+                waiting[reader] -= 1
+                if not waiting[reader]:
+                    heapq.heappush(ready, (self.keys[members[reader].name], reader))
+        assert len(order) == len(members), "a cycle among the members of a section"
+        return [members[k] for k in order], [statements[k] for k in order]
 
     def _name(self, base: str) -> str:
         """A member name unique in the View: the readable base, numbered only on a collision."""
@@ -457,32 +480,29 @@ class _Planner:
         return self.parents[a]
 
     # --- constant and per-step poses --------------------------------------------------------------------
-    def _edge_literal(self, frame: model.Frame) -> tuple[str, str]:
-        """The calls that write the constant parts of a frame's edge, without their last argument (the
-        member): (rotation or '', position or '')."""
-        rotation = position = ""
+    def _edge_literal(self, frame: model.Frame) -> tuple[tuple | None, tuple | None]:
+        """The (function, arguments) that write the constant parts of a frame's edge into their member:
+        (rotation or None, position or None)."""
+        rotation = position = None
         if frame.position is not None and frame.position.values is not None:
             if frame.position.kind != "cartesian" or any(frame.position.values):
                 position = _literal_position(frame.position.kind, frame.position.values)
         orientation = frame.orientation
         if orientation is not None and not frame.orientation_is_input:
             if orientation.kind == "ned":
-                lat, lon = (cpp.double(v) for v in frame.position.values[:2])
-                rotation = f"worldc::rotation_ecef_from_ned({lat}, {lon}"
+                rotation = ("rotation_ecef_from_ned", Number(frame.position.values[0]), Number(frame.position.values[1]))
             elif orientation.kind == "euler321" and any(orientation.values):
-                values = ", ".join(cpp.double(v) for v in orientation.values)
-                rotation = f"worldc::rotation_from_euler321(worldc::euler321({values})"
+                rotation = ("rotation_from_euler321", Call("euler321", tuple(Number(v) for v in orientation.values)))
             elif orientation.kind == "quaternion_wxyz":
                 w, x, y, z = orientation.values
                 norm = (w * w + x * x + y * y + z * z) ** 0.5
                 unit = (w / norm, x / norm, y / norm, z / norm)
                 if unit != (1.0, 0.0, 0.0, 0.0):
-                    values = ", ".join(cpp.double(v) for v in unit)
-                    rotation = f"worldc::rotation_from_quaternion(worldc::quaternion({values})"
+                    rotation = ("rotation_from_quaternion", Call("quaternion", tuple(Number(v) for v in unit)))
         return rotation, position
 
-    def _part(self, cpp_type: str, frames: tuple[str, str], comment: str, inputs: list[_Part], per_step: str,
-              statement: Callable[[str], Assignment], operation: str = "") -> _Part:
+    def _part(self, type_: Type, frames: tuple[str, str], comment: str, inputs: list[_Part], per_step: str,
+              statement: Callable[[Member], object], operation: str = "") -> _Part:
         """A part computed from `inputs` by `statement(member)`: at construction when they are all constant,
         else each step among the `per_step` updates ('composite' or 'query'). The same `operation` on the
         same inputs, reached by another path, gives the same part."""
@@ -500,8 +520,10 @@ class _Planner:
                 members, updates, comment_end = self.composites, self.composite_updates, ""
             else:
                 members, updates, comment_end = self.query_members, self.query_updates, ""
-            name = self._member(members, cpp_type, f"{'R' if cpp_type == MAT3 else 'p'}_{frames[0]}_{frames[1]}",
-                                comment + comment_end)
+            key = (0, self._position(frames[1]), self._position(frames[0]), "R" if type_ == MAT3 else "p", operation,
+                   tuple((self._position(i.frames[1]), self._position(i.frames[0])) for i in inputs))
+            name = self._member(members, type_, f"{'R' if type_ == MAT3 else 'p'}_{frames[0]}_{frames[1]}",
+                                comment + comment_end, key)
             updates.append(statement(name))
             return name
 
@@ -519,10 +541,10 @@ class _Planner:
         R = p = None
         if rotation:
             R = self._part(MAT3, (parent, name), f"orientation of '{name}' relative to '{parent}'", [], "",
-                           lambda member: _stored(member, rotation))
+                           lambda member: _stored(member, *rotation))
         if position:
             p = self._part(VEC3, (parent, name), f"position of O_{name} relative to O_{parent}, in {parent} axes", [], "",
-                           lambda member: _stored(member, position))
+                           lambda member: _stored(member, *position))
         self.literals[name] = _Pose(R, p)
         return self.literals[name]
 
@@ -551,14 +573,16 @@ class _Planner:
                 Y, base, t = via, a, bp
             else:
                 Y, base, shift = a.shift  # the same sum, in Y's axes, whatever the top
-                t = self._part(VEC3, (Y, frame), f"position of O_{frame} relative to O_{Y}, in {Y} axes", [shift, bp], "composite",
-                               lambda m: _stored(m, f"worldc::add_vectors({shift.expr}, {bp.expr}"), "+")
+                end = bp.frames[1]
+                t = self._part(VEC3, (Y, end), f"position of O_{end} relative to O_{Y}, in {Y} axes", [shift, bp], "composite",
+                               lambda m: _stored(m, "add_vectors", shift.expr, bp.expr), "+")
             return _Pose(aR, self._moved(base.p, aR, t, top, frame), (Y, base, t))
         if aR is None or bR is None:
             R = aR or bR
         else:
-            R = self._part(MAT3, (top, frame), f"orientation of '{frame}' relative to '{top}'", [aR, bR], "composite",
-                           lambda m: Assignment(m, f"worldc::compose_rotations({aR.expr}, {bR.expr}, {m})", in_place=True),
+            axes = bR.frames[1]
+            R = self._part(MAT3, (top, axes), f"orientation of '{axes}' relative to '{top}'", [aR, bR], "composite",
+                           lambda m: _stored(m, "compose_rotations", aR.expr, bR.expr),
                            "compose_rotations")
         return _Pose(R, self._moved(ap, aR, bp, top, frame))
 
@@ -566,14 +590,17 @@ class _Planner:
         """p_top_frame = p_top_x + R_top_x p_x_frame, parts that are None being zero or the identity."""
         if bp is None or (ap is None and aR is None):
             return ap or bp
-        comment = f"position of O_{frame} relative to O_{top}, in {top} axes"
+        # Named after the frames of its inputs, not of the pose asked for: frames that share an origin
+        # share this part, and its name must not depend on which of them asked first.
+        frames = (top, bp.frames[1])
+        comment = f"position of O_{frames[1]} relative to O_{top}, in {top} axes"
         if aR is None:
-            return self._part(VEC3, (top, frame), comment, [ap, bp], "composite", lambda m: _stored(m, f"worldc::add_vectors({ap.expr}, {bp.expr}"), "+")
+            return self._part(VEC3, frames, comment, [ap, bp], "composite", lambda m: _stored(m, "add_vectors", ap.expr, bp.expr), "+")
         if ap is None:
-            return self._part(VEC3, (top, frame), comment, [aR, bp], "composite",
-                              lambda m: Assignment(m, f"worldc::rotate({aR.expr}, {bp.expr}, {m})", in_place=True), "rotate")
-        return self._part(VEC3, (top, frame), comment, [ap, aR, bp], "composite",
-                          lambda m: Assignment(m, f"worldc::compose_positions({ap.expr}, {aR.expr}, {bp.expr}, {m})", in_place=True),
+            return self._part(VEC3, frames, comment, [aR, bp], "composite",
+                              lambda m: _stored(m, "rotate", aR.expr, bp.expr), "rotate")
+        return self._part(VEC3, frames, comment, [ap, aR, bp], "composite",
+                          lambda m: _stored(m, "compose_positions", ap.expr, aR.expr, bp.expr),
                           "compose_positions")
 
     def _chain(self, top: str, frame: str) -> _Pose:
@@ -628,12 +655,15 @@ class _Planner:
             return _Part((Rb.frames[1], Rb.frames[0]), Rb.constant, make=lambda: _transposed(Rb.expr), inputs=(Rb,))
         if (Rb, Ra) in self.relative_rotations:
             return self.relative_rotations[(Rb, Ra)]
-        if (Ra, Rb) in self.relative_rotations:
-            other = self.relative_rotations[(Ra, Rb)]
-            return _Part((Rb.frames[1], Ra.frames[1]), other.constant, make=lambda: _transposed(other.expr), inputs=(other,))
         frames = (Rb.frames[1], Ra.frames[1])
+        if (self._position(frames[1]), frames[1]) < (self._position(frames[0]), frames[0]):
+            # The member is the rotation relative to the earlier frame, whichever query asks first.
+            other = self._relative_rotation(Ra, Rb)
+            part = _Part(frames, other.constant, make=lambda: _transposed(other.expr), inputs=(other,))
+            self.relative_rotations[(Rb, Ra)] = part
+            return part
         part = self._part(MAT3, frames, f"orientation of '{frames[1]}' relative to '{frames[0]}'", [Rb, Ra], "query",
-                          lambda m: Assignment(m, f"worldc::relative_rotation({Rb.expr}, {Ra.expr}, {m})", in_place=True))
+                          lambda m: _stored(m, "relative_rotation", Rb.expr, Ra.expr))
         self.relative_rotations[(Rb, Ra)] = part
         return part
 
@@ -644,37 +674,34 @@ class _Planner:
             return None
         if R is None and pb is None:
             return pa
-        comment = f"position of O_{subject} relative to O_{reference}, in {reference} axes, through '{top}'"
-        frames = (reference, subject)
+        # Named after its inputs, not after the pair asked for (see _moved): the subject's origin is that
+        # of the frame that owns pa, and the deeper of the owners of R and pb has the reference's origin
+        # and axes both (the other is its ancestor, joined to it by pure rotations or translations).
+        owners = [part.frames[1] for part in (R, pb) if part is not None]
+        frames = (max(owners, key=lambda name: self.depth[name]), pa.frames[1] if pa is not None else top)
+        comment = f"position of O_{frames[1]} relative to O_{frames[0]}, in {frames[0]} axes, through '{top}'"
         if R is None:
             if pa is None:
-                return self._part(VEC3, frames, comment, [pb], "query", lambda m: _stored(m, f"worldc::negate_vector({pb.expr}"), "-")
-            return self._part(VEC3, frames, comment, [pa, pb], "query", lambda m: _stored(m, f"worldc::subtract_vectors({pa.expr}, {pb.expr}"), "a - b")
+                return self._part(VEC3, frames, comment, [pb], "query", lambda m: _stored(m, "negate_vector", pb.expr), "-")
+            return self._part(VEC3, frames, comment, [pa, pb], "query", lambda m: _stored(m, "subtract_vectors", pa.expr, pb.expr), "a - b")
         if pb is None:
             return self._part(VEC3, frames, comment, [R, pa], "query",
-                              lambda m: Assignment(m, f"worldc::rotate_back({R.expr}, {pa.expr}, {m})", in_place=True), "rotate_back")
+                              lambda m: _stored(m, "rotate_back", R.expr, pa.expr), "rotate_back")
         inputs = [R, pb] + ([pa] if pa is not None else [])
         return self._part(VEC3, frames, comment, inputs, "query",
-                          lambda m: Assignment(m, f"worldc::relative_position({R.expr}, {pb.expr}, {pa.expr if pa else _ZERO}, {m})",
-                                               in_place=True), "relative_position")
+                          lambda m: _stored(m, "relative_position", R.expr, pb.expr, pa.expr if pa else _ZERO),
+                          "relative_position")
 
-    def _rotation(self, target: str, source: str) -> str:
-        """C++ prefix `R_target_source * ` that expresses a vector given in `source` axes in `target`
-        axes ('' when they are the same). Reuses a pose already planned in either direction."""
+    def _rotation(self, target: str, source: str):
+        """R_target_source, which expresses a vector given in `source` axes in `target` axes (None when
+        they are the same): the rotation of the relative pose, planned once for each pair of frames."""
         if target == source:
-            return ""
-        for table in (self.relatives, self.chains):
-            if (target, source) in table:
-                R = table[(target, source)].R
-                return "" if R is None else f"{R.expr} * "
-            if (source, target) in table:
-                R = table[(source, target)].R
-                return "" if R is None else f"{_transposed(R.expr)} * "
+            return None
         R = self._relative(source, target).R
-        return "" if R is None else f"{R.expr} * "
+        return None if R is None else R.expr
 
-    def _origin(self, top: str, frame: str) -> str:
-        """C++ for the position of O_frame relative to O_top, in top axes."""
+    def _origin(self, top: str, frame: str):
+        """The position of O_frame relative to O_top, in top axes."""
         if frame == top:
             return _ZERO
         p = self._relative(frame, top).p
@@ -695,37 +722,38 @@ class _Planner:
             node = self._twist_parent(node)
         return node
 
-    def _motion_vector(self, frame: model.Frame, which: str, top: str) -> str | None:
-        """C++ for the declared velocity or angular velocity of `frame` relative to its twist parent, in
-        `top` axes; None when it is zero (declared or derived)."""
+    def _motion_vector(self, frame: model.Frame, which: str, top: str):
+        """The declared velocity or angular velocity of `frame` relative to its twist parent, in `top`
+        axes; None when it is zero (declared or derived)."""
         motion = frame.motion(which)
         if motion is None or motion.kind == "zero":
             return None
         if motion.kind == "transport_rate":
             velocity = self._motion_vector_in(frame, "velocity", frame.name)
             if frame.position_is_input:
-                lat, height = f"inputs.{frame.name}.position.latitude", f"inputs.{frame.name}.position.height"
+                lat, height = Input((frame.name, "position", "latitude")), Input((frame.name, "position", "height"))
             else:
-                lat, height = cpp.double(frame.position.values[0]), cpp.double(frame.position.values[2])
-            return f"{self._rotation(top, frame.name)}worldc::transport_rate_ned({lat}, {height}, {velocity})"
-        return f"{self._rotation(top, motion.in_frame)}{self._motion_vector_in(frame, which, motion.in_frame)}"
+                lat, height = Number(frame.position.values[0]), Number(frame.position.values[2])
+            return _rotated(self._rotation(top, frame.name), Call("transport_rate_ned", (lat, height, velocity)))
+        return _rotated(self._rotation(top, motion.in_frame), self._motion_vector_in(frame, which, motion.in_frame))
 
-    def _motion_vector_in(self, frame: model.Frame, which: str, axes: str) -> str:
-        """C++ for a declared (input or constant) motion vector in `axes`."""
+    def _motion_vector_in(self, frame: model.Frame, which: str, axes: str):
+        """A declared (input or constant) motion vector in `axes`."""
         motion = frame.motion(which)
         if motion.kind == "input":
-            value = f"worldc::to_vec3(inputs.{frame.name}.{which})"
+            value = Call("to_vec3", (Input((frame.name, which)),))
         else:
             key = (frame.name, which)
             if key not in self.motion_constants:
-                member = self._member(self.constants, "worldc::Vec3", f"{which}_{frame.name}",
-                                      f"{which} of '{frame.name}' in {motion.in_frame} axes (constant)")
-                self.constant_init.append(_stored(member, _literal_position("cartesian", motion.values)))
+                member = self._member(self.constants, VEC3, f"{which}_{frame.name}",
+                                      f"{which} of '{frame.name}' in {motion.in_frame} axes (constant)",
+                                      (0, self._position(frame.name), -2, which, "", ()))
+                self.constant_init.append(_stored(member, *_literal_position("cartesian", motion.values)))
                 self.motion_constants[key] = member
             value = self.motion_constants[key]
-        return f"{self._rotation(axes, motion.in_frame)}{value}" if axes != motion.in_frame else value
+        return _rotated(self._rotation(axes, motion.in_frame), value) if axes != motion.in_frame else value
 
-    def _twist(self, top: str, frame: str) -> str | None:
+    def _twist(self, top: str, frame: str) -> Member | None:
         """The member holding the twist of `frame` relative to its twist ancestor `top`, reduced at
         O_frame, in top axes; None when that twist is zero."""
         if frame == top:
@@ -740,17 +768,18 @@ class _Planner:
             parent = self._twist_parent(node)
             angular = self._motion_vector(self.frames[node], "angular_velocity", top)
             linear = self._motion_vector(self.frames[node], "velocity", top)
-            local = None if angular is None and linear is None else f"worldc::Twist({angular or _ZERO}, {linear or _ZERO})"
+            local = None if angular is None and linear is None else Make(TWIST, (angular or _ZERO, linear or _ZERO))
             if above is None and local is None:
                 result = None
             else:
                 if above is None:
                     value = local
                 else:
-                    value = f"worldc::chain_twist({above}, {self._origin(top, parent)}, {self._origin(top, node)}, {local or 'worldc::Twist()'})"
-                result = self._member(self.twist_members, "worldc::Twist", f"twist_{top}_{node}",
-                                      f"twist of '{node}' relative to '{top}', at O_{node}, in {top} axes")
-                self.twist_updates.append(Assignment(result, value))
+                    value = Call("chain_twist", (above, self._origin(top, parent), self._origin(top, node), local or Make(TWIST)))
+                result = self._member(self.twist_members, TWIST, f"twist_{top}_{node}",
+                                      f"twist of '{node}' relative to '{top}', at O_{node}, in {top} axes",
+                                      (0, self._position(node), self._position(top), "twist", "", ()))
+                self.twist_updates.append(Assign(result, value))
             self.twist_memo[(top, node)] = result
             above = result
         return above
@@ -758,12 +787,12 @@ class _Planner:
     # --- the whole plan -----------------------------------------------------------------------------
     def run(self) -> Plan:
         order = self._tree_order()
-        frames = [FramePlan(ROOT, cpp.tag(ROOT), "the implicit root", "", "", False, 0, False)]
+        frames = [FramePlan(ROOT, FrameTag(ROOT), "the implicit root", "", "", False, 0, False)]
         for frame in order:
             summary = _summary(frame)
             if self.world.aero(frame.name) is not None:
                 summary = "aero element, " + summary
-            frames.append(FramePlan(frame.name, cpp.tag(frame.name), summary, frame.pose_parent,
+            frames.append(FramePlan(frame.name, FrameTag(frame.name), summary, frame.pose_parent,
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
         groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
@@ -771,31 +800,46 @@ class _Planner:
             binding = plan_wind.bind(wind, self._name(f"wind_{wind.name}")[:-1] + "_")
             winds.append(binding)
             if binding.input_fields:
-                groups.append(InputGroup(wind.name, tuple(Field(*f) for f in binding.input_fields)))
+                groups.append(InputGroup(wind.name, binding.input_fields))
             for column, unit, meaning, domain in binding.columns:
-                field = column.split(".", 1)[1]
-                columns.append(Column(column, unit, f"{meaning} (wind '{wind.name}')", f"inputs.{column}"))
-                checks.append(Check(domains.check(domain, f"inputs.{column}", wind.name, field)))
+                path = tuple(column.split("."))
+                columns.append(Column(column, unit, f"{meaning} (wind '{wind.name}')", Input(path)))
+                checks.append(Check(check_call(domain, Input(path), wind.name, ".".join(path[1:]))))
         self.aero_bindings = {a.name: self._aero_binding(a) for a in self.world.aeros}
         queries = [self._query(q) for q in self.world.queries]
         aeros = [self._aero_step(a, groups, defaults, columns, checks) for a in self.world.aeros]
+        for members, statements in ((self.constants, self.constant_init), (self.composites, self.composite_updates),
+                                    (self.query_members, self.query_updates), (self.twist_members, self.twist_updates)):
+            members[:], statements[:] = self._in_source_order(members, statements)
         includes = ["worldc/geodesy.hpp", "worldc/make.hpp", "worldc/motion.hpp", "worldc/status.hpp", "worldc/transform.hpp",
                     "worldc/transport_rate.hpp", "worldc/typed.hpp", "worldc/version.hpp"]
         includes += sorted({h for w in winds for h in w.headers})
         if aeros:
             includes += ["worldc/aero/lifting_line.hpp", "worldc/aero/spanwise.hpp"]
         stem = self.world.name
-        sections = ((self.constants, "Constants"), (edges, "Edges"), (self.composites, "Compositions"),
-                    (self.query_members, "Relative"), (self.twist_members, "Twists"))
-        constructor = [[f"{a.statement};"] for a in self.constant_init] + [list(w.construction) for w in winds if w.construction]
-        step = [[f"// frame '{e.frame}'"] + [f"{a.statement};" + (f"  // {a.comment}" if a.comment else "") for a in e.assignments]
-                for e in updates]
+        pose_sections = ((self.constants, "Constants", "Constant poses, folded once at construction."),
+                         (edges, "Edges", "Moving edges, one per moving frame."),
+                         (self.composites, "Compositions", "Compositions shared by the queries, each computed once per step."),
+                         (self.query_members, "Relative", "Relative poses of the queries."))
+        twist_section = (self.twist_members, "Twists", "Twists along the twist tree, each computed once per step.")
+        wind_members = tuple(Variable(T("wind", w.model), w.member, f"wind '{w.name}' ({w.model}), in '{w.frame}'") for w in winds)
+        aero_members = tuple(m for a in aeros for m in (
+            Variable(T("LiftingLine"), a.member, f"aero '{a.name}'"),
+            Variable(T("array", VEC3, a.strips), a.winds_member, f"aero '{a.name}': wind at each control point, in its axes")))
+        sections = [Section(title, tuple(members), bool(_blocks(members, block))) for members, block, title in pose_sections]
+        sections.append(Section("Wind fields, each written in its frame's local coordinates.", wind_members))
+        sections.append(Section("Lifting lines, built and factorized at construction, and the wind at their control points.", aero_members))
+        sections.append(Section(twist_section[2], tuple(twist_section[0]), bool(_blocks(*twist_section[:2]))))
+        constructor = [[s] for s in self.constant_init] + [list(w.construction) for w in winds if w.construction]
+        step = [[Comment(f"frame '{e.frame}'"), *e.statements] for e in updates]
         for title, section in (("shared compositions", self.composite_updates), ("relative poses of the queries", self.query_updates),
                                ("twists along the twist tree", self.twist_updates)):
-            step += [([f"// {title}"] if k == 0 else []) + [f"{a.statement};"] for k, a in enumerate(section)]
-        step += [[f"// wind '{w.name}'"] + list(w.per_step) for w in winds if w.per_step]
-        step += [[f"// aero '{a.name}': the wind at each control point, then the lifting line in the full and the mean flow"]
-                 + list(a.per_step) for a in aeros]
+            step += [([Comment(title)] if k == 0 else []) + [s] for k, s in enumerate(section)]
+        step += [[Comment(f"wind '{w.name}'"), *w.per_step] for w in winds if w.per_step]
+        step += [[Comment(f"aero '{a.name}': the wind at each control point, then the lifting line in the full and the mean flow"),
+                  *a.per_step] for a in aeros]
+        initializers = tuple((w.member, w.initializer) for w in winds if w.initializer is not None)
+        initializers += tuple((a.member, Invoke(a.factory)) for a in aeros)
         plan = Plan(
             world=self.world.name,
             namespace=self.world.name,
@@ -803,7 +847,6 @@ class _Planner:
             regenerate=self.regenerate,
             header=f"{stem}.hpp",
             source=f"{stem}.cpp",
-            guard=cpp.header_guard(stem),
             frames=tuple(frames),
             wgs84_frames=tuple(f for f in frames if f.wgs84),
             input_groups=tuple(groups),
@@ -825,13 +868,14 @@ class _Planner:
             wind_data=tuple(w for w in winds if w.data_name),
             includes=tuple(includes),
             queries=tuple(queries),
-            member_blocks=tuple(b for section, title in sections for b in _blocks(section, title)),
-            view_members=tuple(() if _blocks(section, title) else tuple(section) for section, title in sections),
-            inputs_body=_body([[f"{g.frame}.{f.name} = {f.cpp_type}();" for f in g.fields] for g in groups] +
-                              [[f"{a.target} = {a.value};"] for a in defaults], "initialize", ""),
-            constructor_body=_body(constructor, "construct", ""),
-            step_body=_body(step, "step", "inputs"),
-            check_body=_body([[*c.setup, f"{c.call};"] for c in checks], "check", "inputs, status"),
+            member_blocks=tuple(b for members, block, _ in pose_sections + (twist_section,) for b in _blocks(members, block)),
+            sections=tuple(sections),
+            initializers=initializers,
+            inputs_body=_body([[Assign(Field(Member(g.frame), f.name), Make(f.type)) for f in g.fields] for g in groups] +
+                              [[a] for a in defaults], "initialize", ()),
+            constructor_body=_body(constructor, "construct", ()),
+            step_body=_body(step, "step", (Local("inputs"),)),
+            check_body=_body([[*c.setup, Do(c.call)] for c in checks], "check", (Local("inputs"), Local("status"))),
         )
         # The parts not read still hold closures that refer to this planner: drop the tables that hold
         # them, so that reference counting frees it all now (worldc runs without the cyclic collector).
@@ -842,37 +886,37 @@ class _Planner:
 
     def _inputs(self, order: list[model.Frame]):
         groups: list[InputGroup] = []
-        defaults: list[Assignment] = []
+        defaults: list = []
         columns: list[Column] = []
         checks: list[Check] = []
-        edges: list[Member] = []
+        edges: list[Variable] = []
         updates: list[EdgeUpdate] = []
         for frame in order:
             name = frame.name
-            fields: list[Field] = []
-            source = f"inputs.{name}"
+            fields: list[Variable] = []
 
             def scalar(field: str, unit: str, description: str, domain: str) -> None:
                 """A column of the input, checked against `domain` ('' when a check of the whole field does it)."""
-                columns.append(Column(f"{name}.{field}", unit, description, f"{source}.{field}"))
+                read = Input((name, *field.split(".")))
+                columns.append(Column(f"{name}.{field}", unit, description, read))
                 if domain:
-                    checks.append(Check(domains.check(domain, f"{source}.{field}", name, field)))
+                    checks.append(Check(check_call(domain, read, name, field)))
 
             if frame.moving:
                 parent = frame.pose_parent
                 literal = self._literal(name)  # the constant part of the edge, if any
 
-                def moving_part(cpp_type: str, what: str) -> _Part:
-                    member = self._member(edges, cpp_type, f"{'R' if cpp_type == MAT3 else 'p'}_{parent}_{name}",
+                def moving_part(type_: Type, what: str) -> _Part:
+                    member = self._member(edges, type_, f"{'R' if type_ == MAT3 else 'p'}_{parent}_{name}",
                                           f"{what}, updated each step")
                     return _Part((parent, name), constant=False, expr=member)
 
                 R, p = literal.R, literal.p
-                assignments: list[Assignment] = []
+                statements: list = []
                 ned = frame.orientation_is_input and frame.orientation.kind == "ned"
                 if frame.position_is_input:
                     kind = frame.position.kind
-                    fields.append(Field(INPUT_TYPES[kind], "position", _position_comment(frame)))
+                    fields.append(Variable(T(INPUT_TYPES[kind]), "position", _position_comment(frame)))
                     for component, unit_kind in model.COORDINATES[kind]:
                         scalar(f"position.{component}", UNIT_OF_KIND[unit_kind], f"{component} of O_{name} relative to {frame.pose_parent} ({kind})",
                                domains.of_coordinate(component, unit_kind))
@@ -880,30 +924,31 @@ class _Planner:
                     if ned:
                         # Position and NED axes from one sine and cosine of each angle.
                         R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
-                        assignments.append(Assignment("", f"worldc::ned_frame_at({source}.position, {p.expr}, {R.expr})", "position, then north, east, down there"))
+                        statements.append(Do(Call("ned_frame_at", (Input((name, "position")), p.expr, R.expr)), "position, then north, east, down there"))
                     else:
-                        assignments.append(_stored(p.expr, f"{TO_VEC3[kind]}({source}.position"))
+                        statements.append(_stored(p.expr, TO_VEC3[kind], Input((name, "position"))))
                 if frame.orientation_is_input and not ned:
                     kind = frame.orientation.kind
-                    fields.append(Field(INPUT_TYPES[kind], "orientation", f"of {name} relative to {frame.pose_parent} ({kind})"))
+                    fields.append(Variable(T(INPUT_TYPES[kind]), "orientation", f"of {name} relative to {frame.pose_parent} ({kind})"))
                     quaternion = kind == "quaternion_wxyz"
                     R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
                     for component, unit_kind in model.ORIENTATIONS[kind]:
                         scalar(f"orientation.{component}", UNIT_OF_KIND[unit_kind], f"{component} of {name} relative to {frame.pose_parent} ({kind})",
                                "" if quaternion else "angle")
+                    orientation = Input((name, "orientation"))
                     if quaternion:
-                        checks.append(Check(f"worldc::check_unit_quaternion({source}.orientation, {cpp.string(name)}, \"orientation\", status)"))
-                        defaults.append(Assignment(f"{name}.orientation.w", "1.0"))
-                        assignments.append(_stored(R.expr, f"worldc::rotation_from_quaternion(worldc::normalized({source}.orientation)"))
+                        checks.append(Check(Call("check_unit_quaternion", (orientation, Text(name), Text("orientation"), Local("status")))))
+                        defaults.append(Assign(Field(Field(Member(name), "orientation"), "w"), Number(1.0)))
+                        statements.append(_stored(R.expr, "rotation_from_quaternion", Call("normalized", (orientation,))))
                     else:
-                        assignments.append(_stored(R.expr, f"worldc::rotation_from_euler321({source}.orientation"))
+                        statements.append(_stored(R.expr, "rotation_from_euler321", orientation))
                 self.edge_poses[name] = _Pose(R, p)
-                updates.append(EdgeUpdate(name, tuple(assignments)))
+                updates.append(EdgeUpdate(name, tuple(statements)))
             for which, unit, what in (("velocity", "m/s", f"of O_{name}"), ("angular_velocity", "rad/s", f"of {name}")):
                 motion = frame.motion(which)
                 if motion is None or motion.kind != "input":
                     continue
-                fields.append(Field("worldc::Cartesian", which, f"{what} relative to {frame.twist_parent}, in {motion.in_frame} axes [{unit}]"))
+                fields.append(Variable(T("Cartesian"), which, f"{what} relative to {frame.twist_parent}, in {motion.in_frame} axes [{unit}]"))
                 for component in "xyz":
                     scalar(f"{which}.{component}", unit, f"{component} of the {which.replace('_', ' ')} {what} relative to {frame.twist_parent}, in {motion.in_frame} axes",
                            which)
@@ -912,24 +957,26 @@ class _Planner:
         return groups, defaults, columns, checks, edges, updates
 
     def _point(self, query: model.Query, subject: str):
-        """The `at` point of a query: (C++ for its coordinates in the subject frame, parameter, driver
-        variables, CSV columns, call argument)."""
+        """The `at` point of a query: (its coordinates in the subject frame, parameters, driver variables,
+        CSV columns, call arguments)."""
         name = query.name
-        of_tag = cpp.tag(subject)
         if query.at.values is None:
             kind = query.at.kind
             variable = f"at_{name}"
             # The query checks the Cartesian point it receives; run checks the coordinates of another kind
             # before converting them (a latitude beyond a pole would give a valid point).
-            columns = tuple(Column(f"{name}.at.{component}", UNIT_OF_KIND[unit_kind], f"{component} of the point in {subject} ({kind})", f"{variable}.{component}",
-                                   "" if kind == "cartesian" else
-                                   domains.check(domains.of_coordinate(component, unit_kind), f"{variable}.{component}", name, f"at.{component}"))
+            columns = tuple(Column(f"{name}.at.{component}", UNIT_OF_KIND[unit_kind], f"{component} of the point in {subject} ({kind})",
+                                   Field(Local(variable), component),
+                                   None if kind == "cartesian" else
+                                   check_call(domains.of_coordinate(component, unit_kind), Field(Local(variable), component), name, f"at.{component}"))
                             for component, unit_kind in model.COORDINATES[kind])
-            argument = f"worldc::Point<{self.world.name}::{of_tag}>({TO_VEC3[kind]}({variable}))"
-            return "at.xyz()", f"const worldc::Point<{of_tag}>& at", (Field(INPUT_TYPES[kind], variable, ""),), columns, argument
-        member = self._member(self.constants, "worldc::Vec3", f"point_{name}", f"the point of query '{name}', in {subject} coordinates")
-        self.constant_init.append(_stored(member, _literal_position(query.at.kind, query.at.values)))
-        return member, "", (), (), ""
+            argument = Make(T("Point", FrameTag(subject, qualified=True)), (Call(TO_VEC3[kind], (Local(variable),)),))
+            return (Method(Local("at"), "xyz"), (Param(T("Point", FrameTag(subject)), "at"),), (Variable(T(INPUT_TYPES[kind]), variable),),
+                    columns, (argument,))
+        member = self._member(self.constants, VEC3, f"point_{name}", f"the point of query '{name}', in {subject} coordinates",
+                              (1, self.query_positions[name], 0, "point", "", ()))
+        self.constant_init.append(_stored(member, *_literal_position(query.at.kind, query.at.values)))
+        return member, (), (), (), ()
 
     def _query(self, query: model.Query) -> QueryPlan:
         return _checked(self._unchecked_query(query), query)
@@ -945,122 +992,129 @@ class _Planner:
             return self._wrench_query(query)
         subject, reference, target = query.of, query.relative_to, query.in_frame
         pose = self._relative(subject, reference)
-        of_tag, ref_tag = cpp.tag(subject), cpp.tag(reference)
+        of_tag, ref_tag = FrameTag(subject), FrameTag(reference)
         name = query.name
+        notes = tuple(Comment(note) for note in (_reuse_note(pose.R, "R", reference, subject), _reuse_note(pose.p, "p", reference, subject))
+                      if note and (query.kind != "orientation" or note.startswith("R")))
         if query.kind == "orientation":
-            return_type = f"worldc::Orientation<{of_tag}, {ref_tag}>"
-            body = (f"return {return_type}({_ONE if pose.R is None else pose.R.expr});",)
+            return_type = T("Orientation", of_tag, ref_tag)
+            body = notes + (Return(Make(return_type, (_ONE if pose.R is None else pose.R.expr,))),)
             description = f"orientation of {subject} relative to {reference}"
-            return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "",
-                             _orientation_columns(name, "r", query.representation, ""))
+            return QueryPlan(name, description, return_type, f"{name}_type", (), body, (), (), (),
+                             _orientation_columns(name, Local("r"), query.representation, ""))
         rotate = self._rotation(target, reference)
-        in_tag = cpp.tag(target)
-        position_type = f"worldc::Position<{of_tag}, {ref_tag}, {in_tag}>"
+        in_tag = FrameTag(target)
+        position_type = T("Position", of_tag, ref_tag, in_tag)
         position = _ZERO if pose.p is None else _called(rotate, pose.p.expr)
         if query.kind == "pose":
-            return_type = f"worldc::Pose<{of_tag}, {ref_tag}, {in_tag}>"
+            return_type = T("Pose", of_tag, ref_tag, in_tag)
             rotation = _ONE if pose.R is None else pose.R.expr
-            body = (f"return {return_type}({position_type}({position}), worldc::Orientation<{of_tag}, {ref_tag}>({rotation}));",)
+            body = notes + (Return(Make(return_type, (Make(position_type, (position,)), Make(T("Orientation", of_tag, ref_tag), (rotation,))))),)
             description = f"pose of {subject} relative to {reference}, position in {target} axes"
-            columns = _position_columns(name, "r.position()", "cartesian", ".position") + _orientation_columns(name, "r.orientation()", query.representation, ".orientation")
-            return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "", columns)
-        columns = _position_columns(name, "r", query.representation, "")
+            columns = (_position_columns(name, Method(Local("r"), "position"), "cartesian", ".position")
+                       + _orientation_columns(name, Method(Local("r"), "orientation"), query.representation, ".orientation"))
+            return QueryPlan(name, description, return_type, f"{name}_type", (), body, (), (), (), columns)
+        columns = _position_columns(name, Local("r"), query.representation, "")
+        notes = tuple(n for n in notes if not n.text.startswith("R"))
         if query.at is None:
-            body = (f"return {position_type}({position});",)
+            body = notes + (Return(Make(position_type, (position,))),)
             description = f"position of O_{subject} relative to O_{reference}, in {target} axes"
-            return QueryPlan(name, description, position_type, f"{name}_type", "", body, (), (), "", columns)
-        return_type = f"worldc::Position<worldc::PointOf<{of_tag}>, {ref_tag}, {in_tag}>"
+            return QueryPlan(name, description, position_type, f"{name}_type", (), body, (), (), (), columns)
+        return_type = T("Position", T("PointOf", of_tag), ref_tag, in_tag)
         description = f"position of a point given in {subject} coordinates ({query.at.kind}), relative to O_{reference}, in {target} axes"
-        coordinates, parameter, variables, argument_columns, argument = self._point(query, subject)
-        body = (f"return {return_type}({_called(rotate, _applied(pose, coordinates))});",)
-        return QueryPlan(name, description, return_type, f"{name}_type", parameter, body, variables, argument_columns, argument, columns)
+        coordinates, parameters, variables, argument_columns, arguments = self._point(query, subject)
+        body = (Return(Make(return_type, (_called(rotate, _applied(pose, coordinates)),))),)
+        return QueryPlan(name, description, return_type, f"{name}_type", parameters, body, variables, argument_columns, arguments, columns)
 
     def _motion_query(self, query: model.Query) -> QueryPlan:
         """velocity, angular_velocity and twist of A relative to B, through their common twist ancestor G."""
         subject, reference, target, name = query.of, query.relative_to, query.in_frame, query.name
         top = self._twist_lca(subject, reference)
-        of_tag, ref_tag, in_tag = cpp.tag(subject), cpp.tag(reference), cpp.tag(target)
-        parameter, variables, argument_columns, argument = "", (), (), ""
+        of_tag, ref_tag, in_tag = FrameTag(subject), FrameTag(reference), FrameTag(target)
+        parameters, variables, argument_columns, arguments = (), (), (), ()
         at_tag, where, coordinates = of_tag, f"O_{subject}", None
         if query.at is not None:
-            coordinates, parameter, variables, argument_columns, argument = self._point(query, subject)
-            at_tag, where = f"worldc::PointOf<{of_tag}>", f"a point given in {subject} coordinates"
+            coordinates, parameters, variables, argument_columns, arguments = self._point(query, subject)
+            at_tag, where = T("PointOf", of_tag), f"a point given in {subject} coordinates"
         _, twist = self._point_velocity(subject, reference, self._point_in(top, subject, coordinates))
         rotate = self._rotation(target, top)
-        body = [f"const worldc::Twist t = {twist};"]
+        t = Local("t")
+        body = [Declare(TWIST, "t", twist)]
         if query.kind == "angular_velocity":
-            return_type = f"worldc::AngularVelocity<{of_tag}, {ref_tag}, {in_tag}>"
-            body.append(f"return {return_type}({rotate}t.angular);")
+            return_type = T("AngularVelocity", of_tag, ref_tag, in_tag)
+            body.append(Return(Make(return_type, (_rotated(rotate, Field(t, "angular")),))))
             description = f"angular velocity of {subject} relative to {reference}, in {target} axes"
-            columns = _vector_columns(name, "r", "", "rad/s", "angular velocity")
+            columns = _vector_columns(name, Local("r"), "", "rad/s", "angular velocity")
         elif query.kind == "velocity":
-            return_type = f"worldc::Velocity<{at_tag}, {ref_tag}, {in_tag}>"
-            body.append(f"return {return_type}({rotate}t.linear);")
+            return_type = T("Velocity", at_tag, ref_tag, in_tag)
+            body.append(Return(Make(return_type, (_rotated(rotate, Field(t, "linear")),))))
             description = f"velocity of {where}, as a point of {subject}, relative to {reference}, in {target} axes"
-            columns = _vector_columns(name, "r", "", "m/s", "velocity")
+            columns = _vector_columns(name, Local("r"), "", "m/s", "velocity")
         else:
-            return_type = f"worldc::TwistOf<{of_tag}, {ref_tag}, {at_tag}, {in_tag}>"
-            value = "t" if not rotate else f"t.rotated({rotate[:-3]})"
-            body.append(f"return {return_type}({value});")
+            return_type = T("TwistOf", of_tag, ref_tag, at_tag, in_tag)
+            value = t if rotate is None else Method(t, "rotated", (rotate,))
+            body.append(Return(Make(return_type, (value,))))
             description = f"twist of {subject} relative to {reference} at {where}, in {target} axes"
-            columns = (_vector_columns(name, "r.angular()", ".angular", "rad/s", "angular velocity")
-                       + _vector_columns(name, "r.linear()", ".linear", "m/s", "velocity"))
-        return QueryPlan(name, description, return_type, f"{name}_type", parameter, tuple(body), variables, argument_columns, argument, columns)
+            columns = (_vector_columns(name, Method(Local("r"), "angular"), ".angular", "rad/s", "angular velocity")
+                       + _vector_columns(name, Method(Local("r"), "linear"), ".linear", "m/s", "velocity"))
+        return QueryPlan(name, description, return_type, f"{name}_type", parameters, tuple(body), variables, argument_columns, arguments, columns)
 
-    def _point_in(self, top: str, subject: str, coordinates: str | None) -> str:
-        """C++ for a point of `subject` (its origin when `coordinates` is None) relative to O_top, in top axes."""
+    def _point_in(self, top: str, subject: str, coordinates):
+        """A point of `subject` (its origin when `coordinates` is None) relative to O_top, in top axes."""
         if coordinates is None:
             return self._origin(top, subject)
         return _apply(self._relative(subject, top), coordinates)
 
-    def _point_velocity(self, subject: str, reference: str, point: str) -> tuple[str, str]:
-        """(G, C++ for the twist of `subject` relative to `reference` reduced at `point`), G being their
-        common twist ancestor; `point` and the result are relative to G, in G axes."""
+    def _point_velocity(self, subject: str, reference: str, point) -> tuple[str, Call]:
+        """(G, the twist of `subject` relative to `reference` reduced at `point`), G being their common
+        twist ancestor; `point` and the result are relative to G, in G axes."""
         top = self._twist_lca(subject, reference)
-        twist_a = self._twist(top, subject) or "worldc::Twist()"
-        twist_b = self._twist(top, reference) or "worldc::Twist()"
-        return top, f"worldc::relative_twist({twist_a}, {self._origin(top, subject)}, {twist_b}, {self._origin(top, reference)}, {point})"
+        twist_a = self._twist(top, subject) or Make(TWIST)
+        twist_b = self._twist(top, reference) or Make(TWIST)
+        return top, Call("relative_twist", (twist_a, self._origin(top, subject), twist_b, self._origin(top, reference), point))
 
     def _wind_query(self, query: model.Query) -> QueryPlan:
         """The sum of the fields' winds at a point of A, each field evaluated in its own coordinates."""
         subject, axes, name = query.of, query.in_frame, query.name
-        of_tag, in_tag = cpp.tag(subject), cpp.tag(axes)
+        of_tag, in_tag = FrameTag(subject), FrameTag(axes)
         fields = [w for w in self.world.winds if query.fields is None or w.name in query.fields]
-        parameter, variables, argument_columns, argument = "", (), (), ""
+        parameters, variables, argument_columns, arguments = (), (), (), ()
         at_tag, where, coordinates = of_tag, f"O_{subject}", None
         if query.points:
-            at_tag, where, coordinates = f"worldc::PointOf<{of_tag}>", f"points given in {subject} coordinates", "points[i].xyz()"
+            at_tag, where = T("PointOf", of_tag), f"points given in {subject} coordinates"
+            coordinates = Method(Element(Local("points"), (Local("i"),), subscript=True), "xyz")
         elif query.at is not None:
-            coordinates, parameter, variables, argument_columns, argument = self._point(query, subject)
-            at_tag, where = f"worldc::PointOf<{of_tag}>", f"a point given in {subject} coordinates"
+            coordinates, parameters, variables, argument_columns, arguments = self._point(query, subject)
+            at_tag, where = T("PointOf", of_tag), f"a point given in {subject} coordinates"
         relative = query.kind == "relative_wind"
-        result = "RelativeWindAt" if relative else "WindAt"
-        return_type = f"worldc::{result}<{at_tag}, {in_tag}>"
-        lines = ["worldc::Vec3 w = worldc::Vec3::Zero();"]
+        return_type = T("RelativeWindAt" if relative else "WindAt", at_tag, in_tag)
+        w = Local("w")
+        lines = [Declare(VEC3, "w", _ZERO, const=False)]
         for wind in fields:
             pose = self._relative(subject, wind.frame)
             if coordinates is None:
                 local = _ZERO if pose.p is None else pose.p.expr
             else:
                 local = _apply(pose, coordinates)
-            lines.append(f"w += {self._rotation(axes, wind.frame)}{_wind_member(wind.name)}.at({local});  // wind '{wind.name}'")
+            lines.append(Assign(w, _rotated(self._rotation(axes, wind.frame), Method(Member(_wind_member(wind.name)), "at", (local,))),
+                                "+", f"wind '{wind.name}'"))
         if relative:
             earth = self.earth
             point = self._point_in(self._twist_lca(subject, earth), subject, coordinates)
             top, twist = self._point_velocity(subject, earth, point)
-            lines.append(f"w -= {self._rotation(axes, top)}{twist}.linear;  // minus the point's velocity relative to '{earth}'")
+            lines.append(Assign(w, _rotated(self._rotation(axes, top), Field(twist, "linear")), "-",
+                                f"minus the point's velocity relative to '{earth}'"))
         what = "relative wind" if relative else "wind"
         subset = "" if query.fields is None else " from " + ", ".join(query.fields)
         description = f"{what} at {where}, in {axes} axes{subset}"
         if query.points:
-            body = ["for (std::size_t i = 0; i < count; ++i) {"]
-            body += ["    " + line for line in lines]
-            body += [f"    winds[i] = {return_type}(w);", "}"]
-            parameter = f"const worldc::Point<{of_tag}>* points, std::size_t count, {return_type}* winds"
-            return QueryPlan(name, description, "void", "", parameter, tuple(body), (), (), "", (), element_type=return_type)
-        body = lines + [f"return {return_type}(w);"]
-        columns = _vector_columns(name, "r", "", "m/s", what)
-        return QueryPlan(name, description, return_type, f"{name}_type", parameter, tuple(body), variables, argument_columns, argument, columns)
+            body = (Loop(Local("count"), tuple(lines) + (Assign(Element(Local("winds"), (Local("i"),), subscript=True), Make(return_type, (w,))),)),)
+            parameters = (Param(T("Point", of_tag), "points", "const_pointer"), Param(T("size"), "count", "value"),
+                          Param(return_type, "winds", "pointer"))
+            return QueryPlan(name, description, None, "", parameters, body, (), (), (), (), element_type=return_type)
+        body = tuple(lines) + (Return(Make(return_type, (w,))),)
+        columns = _vector_columns(name, Local("r"), "", "m/s", what)
+        return QueryPlan(name, description, return_type, f"{name}_type", parameters, body, variables, argument_columns, arguments, columns)
 
     def _aero_binding(self, element: model.Aero) -> plan_aero.AeroBinding:
         name = element.name
@@ -1072,62 +1126,67 @@ class _Planner:
         then the solves in the full and the mean flow."""
         name = element.name
         binding = self.aero_bindings[name]
-        lines = []
+        line = Member(binding.member)
+        lines: list = []
         for index, surface in enumerate(self.world.surfaces_of(name)):
             if surface.shape_input:
                 lines += self._surface_shape(surface, index, binding, groups, defaults, columns, checks)
-        lines += [f"for (std::size_t i = 0; i < {binding.strips}; ++i) {{"]
+        i, w = Local("i"), Local("w")
+        loop: list = []
         if self.world.winds:
-            lines += [f"    const worldc::Vec3& p = {binding.member}.strip(i).control_point;", "    worldc::Vec3 w = worldc::Vec3::Zero();"]
+            loop += [Declare(VEC3, "p", Field(Method(line, "strip", (i,)), "control_point"), reference=True),
+                     Declare(VEC3, "w", _ZERO, const=False)]
         for wind in self.world.winds:
             pose = self._relative(name, wind.frame)
-            local = _apply(pose, "p")
-            lines.append(f"    w += {self._rotation(name, wind.frame)}{_wind_member(wind.name)}.at({local});  // wind '{wind.name}'")
-        lines += [f"    {binding.winds_member}[i] = {'w' if self.world.winds else 'worldc::Vec3::Zero()'};", "}"]
+            local = _apply(pose, Local("p"))
+            loop.append(Assign(w, _rotated(self._rotation(name, wind.frame), Method(Member(_wind_member(wind.name)), "at", (local,))),
+                               "+", f"wind '{wind.name}'"))
+        loop.append(Assign(Element(Member(binding.winds_member), (i,), subscript=True), w if self.world.winds else _ZERO))
+        lines.append(Loop(Integer(binding.strips), tuple(loop)))
         top = self._twist_lca(name, self.earth)
         if top == self.earth:  # the element's own twist, already at its origin
-            twist = self._twist(top, name) or "worldc::Twist()"
+            twist = self._twist(top, name) or Make(TWIST)
         else:
             _, twist = self._point_velocity(name, self.earth, self._origin(top, name))
         rotate = self._rotation(name, top)
-        motion = twist if not rotate else f"{twist}.rotated({rotate[:-3]})"
+        motion = twist if rotate is None else Method(twist, "rotated", (rotate,))
         density = element.density
         if density.kind == "input":
-            groups.append(InputGroup(name, (Field("double", "density", "air density [kg/m^3]"),)))
-            columns.append(Column(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", f"inputs.{name}.density"))
-            checks.append(Check(domains.check("density", f"inputs.{name}.density", name, "density")))
-            value = f"inputs.{name}.density"
+            groups.append(InputGroup(name, (Variable(T("double"), "density", "air density [kg/m^3]"),)))
+            value = Input((name, "density"))
+            columns.append(Column(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", value))
+            checks.append(Check(check_call("density", value, name, "density")))
         else:
-            value = cpp.double(density.values[0])
-        lines.append(f"{binding.member}.step({binding.winds_member}, {motion}, {value});")
+            value = Number(density.values[0])
+        lines.append(Do(Method(line, "step", (Member(binding.winds_member), motion, value))))
         return dataclasses.replace(binding, per_step=tuple(lines))
 
-    def _surface_shape(self, surface: model.Surface, index: int, binding, groups, defaults, columns, checks) -> list[str]:
+    def _surface_shape(self, surface: model.Surface, index: int, binding, groups, defaults, columns, checks) -> list:
         """`shape input`: one input per section (the declared section by default), checked, and the
         lifting line reshaped to them before the step's winds are evaluated at its control points."""
         name = surface.name
         fields, sections = [], []
         for k, section in enumerate(surface.sections, start=1):
             field = f"section_{k}"
-            fields.append(Field("worldc::aero::Section", field, f"section {k}: quarter-chord point [m], chord [m], twist [rad]"))
-            values = ", ".join(cpp.double(v) for v in (*section.point, section.chord, section.twist))
-            defaults.append(Assignment(f"{name}.{field}", f"worldc::aero::section({values})"))
-            source = f"inputs.{name}.{field}"
-            for component, unit, expr in (("x", "m", "quarter_chord.x"), ("y", "m", "quarter_chord.y"), ("z", "m", "quarter_chord.z"),
-                                          ("chord", "m", "chord"), ("twist", "rad", "twist")):
+            fields.append(Variable(T("Section"), field, f"section {k}: quarter-chord point [m], chord [m], twist [rad]"))
+            values = tuple(Number(v) for v in (*section.point, section.chord, section.twist))
+            defaults.append(Assign(Field(Member(name), field), Call("aero_section", values)))
+            for component, unit, path in (("x", "m", ("quarter_chord", "x")), ("y", "m", ("quarter_chord", "y")),
+                                          ("z", "m", ("quarter_chord", "z")), ("chord", "m", ("chord",)), ("twist", "rad", ("twist",))):
                 what = "chord" if component == "chord" else "twist (leading edge up)" if component == "twist" else f"{component} of the quarter-chord point"
-                columns.append(Column(f"{name}.{field}.{component}", unit, f"{what} of section {k} (surface '{name}')", f"{source}.{expr}"))
+                read = Input((name, field, *path))
+                columns.append(Column(f"{name}.{field}.{component}", unit, f"{what} of section {k} (surface '{name}')", read))
                 domain = "chord" if component == "chord" else "angle" if component == "twist" else "length"
-                checks.append(Check(domains.check(domain, f"{source}.{expr}", name, f"{field}.{component}")))
-            sections.append(source)
+                checks.append(Check(check_call(domain, read, name, f"{field}.{component}")))
+            sections.append(Input((name, field)))
         # Sections within their domains can still make no surface (a zero span, a strip along x).
-        checks.append(Check(f"worldc::aero::check_shape(shape_{name}_, {len(sections)}, {surface.stations}, "
-                            f"{plan_aero.SPACING[surface.spacing]}, {cpp.string(name)}, status)",
-                            (f"const worldc::aero::Section shape_{name}_[] = {{{', '.join(sections)}}};",)))
+        checks.append(Check(Call("aero_check_shape", (Local(f"shape_{name}_"), Integer(len(sections)), Integer(surface.stations),
+                                                       Word("aero", surface.spacing), Text(name), Local("status"))),
+                            (Declare(T("Section"), f"shape_{name}_", Braced(tuple(sections)), array=True),)))
         groups.append(InputGroup(name, tuple(fields)))
-        return [f"// surface '{name}': its sections this step",
-                f"const worldc::aero::Section shape_{name}[] = {{{', '.join(sections)}}};",
-                f"{binding.member}.reshape({index}, shape_{name});"]
+        return [Comment(f"surface '{name}': its sections this step"),
+                Declare(T("Section"), f"shape_{name}", Braced(tuple(sections)), array=True),
+                Do(Method(Member(binding.member), "reshape", (Integer(index), Local(f"shape_{name}"))))]
 
     def _aero_query(self, query: model.Query) -> QueryPlan:
         """Results of the last step's lifting-line solve: the delta wrench and the mean wind of an
@@ -1137,94 +1196,115 @@ class _Planner:
             surface = next(s for s in self.world.surfaces if s.name == query.of)
             binding = self.aero_bindings[surface.aero]
             plan = next(s for s in binding.surfaces if s.name == surface.name)
-            return_type = f"worldc::aero::Spanwise<{plan.tag}, {plan.stations}>"
+            line = Member(binding.member)
+            return_type = T("Spanwise", plan.tag, plan.stations)
             source, unit, what = {"circulation": ("circulation", "m^2/s", "circulation"),
                                   "angle_of_attack": ("alpha_effective", "rad", "effective angle of attack")}[query.kind]
-            index = "i" if plan.offset == 0 else f"{plan.offset} + i"
-            body = (f"{return_type} r;",
-                    f"for (std::size_t i = 0; i < {plan.stations}; ++i) {{",
-                    f"    r.set(i, {binding.member}.strip({index}).control_point, {binding.member}.full().{source}[{index}]);",
-                    "}",
-                    "return r;")
+            i = Local("i")
+            index = i if plan.offset == 0 else Binary("+", Integer(plan.offset), i)
+            r = Local("r")
+            body = (Declare(return_type, "r", None, const=False),
+                    Loop(Integer(plan.stations), (Do(Method(r, "set", (i, Field(Method(line, "strip", (index,)), "control_point"),
+                                                                       Element(Field(Method(line, "full"), source), (index,), subscript=True)))),)),
+                    Return(r))
             description = f"{what} of each strip of surface '{surface.name}' in the full flow, from its first section to its last"
-            columns = tuple(Column(f"{name}.{k + 1}", unit, f"{what} of strip {k + 1} of {plan.stations}", f"r.value({k})")
+            columns = tuple(Column(f"{name}.{k + 1}", unit, f"{what} of strip {k + 1} of {plan.stations}", Method(r, "value", (Integer(k),)))
                             for k in range(plan.stations))
-            return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "", columns)
+            return QueryPlan(name, description, return_type, f"{name}_type", (), body, (), (), (), columns)
         element, axes = query.of, query.in_frame
         binding = self.aero_bindings[element]
+        line = Member(binding.member)
         rotate = self._rotation(axes, element)
         if query.kind == "mean_wind":
-            return_type = f"worldc::WindAt<{cpp.tag(element)}, {cpp.tag(axes)}>"
-            body = (f"return {return_type}({rotate}{binding.member}.mean_wind());",)
+            return_type = T("WindAt", FrameTag(element), FrameTag(axes))
+            body = (Return(Make(return_type, (_rotated(rotate, Method(line, "mean_wind")),))),)
             description = f"mean wind over the strips of aero element '{element}' (strip-area weighted), in {axes} axes"
-            return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "",
-                             _vector_columns(name, "r", "", "m/s", "mean wind"))
-        return_type = f"worldc::WrenchAt<{cpp.tag(element)}, {cpp.tag(axes)}>"
+            return QueryPlan(name, description, return_type, f"{name}_type", (), body, (), (), (),
+                             _vector_columns(name, Local("r"), "", "m/s", "mean wind"))
+        return_type = T("WrenchAt", FrameTag(element), FrameTag(axes))
         wrench, what, description = {
-            "delta_wrench": (f"{binding.member}.delta()", "delta ", "wrench of the full flow minus that of the mean flow"),
-            "aero_wrench": (f"{binding.member}.full().wrench", "", "wrench of the full flow"),
+            "delta_wrench": (Method(line, "delta"), "delta ", "wrench of the full flow minus that of the mean flow"),
+            "aero_wrench": (Field(Method(line, "full"), "wrench"), "", "wrench of the full flow"),
         }[query.kind]
-        value = wrench if not rotate else f"{wrench}.rotated({rotate[:-3]})"
-        body = (f"return {return_type}({value});",)
+        value = wrench if rotate is None else Method(wrench, "rotated", (rotate,))
+        body = (Return(Make(return_type, (value,))),)
         description += f" on aero element '{element}', at O_{element}, in {axes} axes"
-        outputs = (_vector_columns(name, "r.force()", ".force", "N", f"{what}force")
-                   + _vector_columns(name, "r.moment()", ".moment", "N.m", f"{what}moment about O_{element}"))
-        return QueryPlan(name, description, return_type, f"{name}_type", "", body, (), (), "", outputs)
+        r = Local("r")
+        outputs = (_vector_columns(name, Method(r, "force"), ".force", "N", f"{what}force")
+                   + _vector_columns(name, Method(r, "moment"), ".moment", "N.m", f"{what}moment about O_{element}"))
+        return QueryPlan(name, description, return_type, f"{name}_type", (), body, (), (), (), outputs)
 
     def _wrench_query(self, query: model.Query) -> QueryPlan:
         """A wrench given in A's axes at A's origin or at a point of A, moved to O_B, in C axes."""
         subject, target_frame, axes, name = query.of, query.relative_to, query.in_frame, query.name
-        of_tag = cpp.tag(subject)
+        of_tag = FrameTag(subject)
         at_tag = of_tag
-        given = f"const worldc::WrenchAt<{of_tag}, {of_tag}>& wrench"
-        wrench = "wrench.value()"
-        variables = [Field("worldc::Cartesian", f"force_{name}", ""), Field("worldc::Cartesian", f"moment_{name}", "")]
-        columns = [Column(f"{name}.given.{part}.{c}", unit, f"{c} of the {part} given in {subject} axes", f"{part}_{name}.{c}")
+        wrench = Method(Local("wrench"), "value")
+        variables = [Variable(T("Cartesian"), f"force_{name}"), Variable(T("Cartesian"), f"moment_{name}")]
+        columns = [Column(f"{name}.given.{part}.{c}", unit, f"{c} of the {part} given in {subject} axes", Field(Local(f"{part}_{name}"), c))
                    for part, unit in (("force", "N"), ("moment", "N.m")) for c in "xyz"]
-        parameters = [given]
+        parameters = [Param(T("WrenchAt", of_tag, of_tag), "wrench")]
         arguments = []
         where = f"O_{subject}"
         if query.at is not None:
-            coordinates, parameter, point_variables, point_columns, point_argument = self._point(query, subject)
-            at_tag = f"worldc::PointOf<{of_tag}>"
-            given = f"const worldc::WrenchAt<{at_tag}, {of_tag}>& wrench"
-            parameters = [given] + ([parameter] if parameter else [])
+            coordinates, point_parameters, point_variables, point_columns, point_arguments = self._point(query, subject)
+            at_tag = T("PointOf", of_tag)
+            parameters = [Param(T("WrenchAt", at_tag, of_tag), "wrench"), *point_parameters]
             variables += list(point_variables)
             columns += list(point_columns)
-            wrench = f"wrench.value().moved_by({coordinates})"
+            wrench = Method(wrench, "moved_by", (coordinates,))
             where = f"a point given in {subject} coordinates"
-            if point_argument:
-                arguments.append(point_argument)
-        qualified = f"worldc::WrenchAt<{at_tag.replace('frame::', self.world.name + '::frame::')}, {self.world.name}::{of_tag}>"
-        arguments.insert(0, f"{qualified}(worldc::to_vec3(force_{name}), worldc::to_vec3(moment_{name}))")
+            arguments += list(point_arguments)
+        qualified_of = FrameTag(subject, qualified=True)
+        qualified = T("WrenchAt", T("PointOf", qualified_of) if query.at is not None else qualified_of, qualified_of)
+        arguments.insert(0, Make(qualified, (Call("to_vec3", (Local(f"force_{name}"),)), Call("to_vec3", (Local(f"moment_{name}"),)))))
         pose = self._relative(subject, target_frame)
         moved = wrench  # transformed by T = (R, p): rotated(R).moved_by(p) (worldc/screw.hpp)
         if pose.R is not None:
-            moved += f".rotated({pose.R.expr})"
+            moved = Method(moved, "rotated", (pose.R.expr,))
         if pose.p is not None:
-            moved += f".moved_by({pose.p.expr})"
+            moved = Method(moved, "moved_by", (pose.p.expr,))
         rotate = self._rotation(axes, target_frame)
-        value = moved if not rotate else f"{moved}.rotated({rotate[:-3]})"
-        return_type = f"worldc::WrenchAt<{cpp.tag(target_frame)}, {cpp.tag(axes)}>"
-        body = (f"return {return_type}({value});",)
+        value = moved if rotate is None else Method(moved, "rotated", (rotate,))
+        return_type = T("WrenchAt", FrameTag(target_frame), FrameTag(axes))
+        body = (Return(Make(return_type, (value,))),)
         description = f"a wrench given at {where} in {subject} axes, moved to O_{target_frame}, in {axes} axes"
-        outputs = (_vector_columns(name, "r.force()", ".force", "N", "force")
-                   + _vector_columns(name, "r.moment()", ".moment", "N.m", f"moment about O_{target_frame}"))
-        return QueryPlan(name, description, return_type, f"{name}_type", ", ".join(parameters), body, tuple(variables), tuple(columns),
-                         ", ".join(arguments), outputs)
+        r = Local("r")
+        outputs = (_vector_columns(name, Method(r, "force"), ".force", "N", "force")
+                   + _vector_columns(name, Method(r, "moment"), ".moment", "N.m", f"moment about O_{target_frame}"))
+        return QueryPlan(name, description, return_type, f"{name}_type", tuple(parameters), body, tuple(variables), tuple(columns),
+                         tuple(arguments), outputs)
 
 
-def _argument_checks(query: model.Query) -> list[str]:
+def _reuse_note(part: _Part | None, kind: str, reference: str, subject: str) -> str:
+    """Why a query of `subject` relative to `reference` reads a member named after other frames: the
+    frames it is named after have the same axes (R) or the same origin (p) as the query's, through
+    edges that only translate (or only rotate). '' when the member is named after the query's frames."""
+    if part is None:
+        return ""
+    expr = part.expr
+    member = expr.of.name if isinstance(expr, Transposed) else expr.name
+    if part.frames == (reference, subject):
+        return ""
+    owner_of_reference, owner_of_subject = part.frames
+    what = "axes" if kind == "R" else "origin"
+    pieces = [f"'{frame}' has the {what} of '{owner}'" for frame, owner in ((subject, owner_of_subject), (reference, owner_of_reference))
+              if frame != owner]
+    return f"{member}: " + " and ".join(pieces)
+
+
+def _argument_checks(query: model.Query) -> list[Call]:
     """The checks of a query's run-time arguments, as its parameters name them, against their domains
     (compiler/domains.py), naming the query and the field: the `given` wrench, then the `at` point."""
     name = query.name
     calls = []
     if query.kind == "wrench":
-        calls += [domains.check(part, f"wrench.{part}().{c}()", name, f"given.{part}.{c}") for part in ("force", "moment") for c in "xyz"]
+        calls += [check_call(part, Method(Method(Local("wrench"), part), c), name, f"given.{part}.{c}") for part in ("force", "moment") for c in "xyz"]
     if query.points:
-        calls += [domains.check("length", f"points[i].{c}()", name, f"points.{c}") for c in "xyz"]
+        point = Element(Local("points"), (Local("i"),), subscript=True)
+        calls += [check_call("length", Method(point, c), name, f"points.{c}") for c in "xyz"]
     elif query.at is not None and query.at.values is None:
-        calls += [domains.check("length", f"at.{c}()", name, f"at.{c}") for c in "xyz"]
+        calls += [check_call("length", Method(Local("at"), c), name, f"at.{c}") for c in "xyz"]
     return calls
 
 
@@ -1235,20 +1315,21 @@ def _checked(plan: QueryPlan, query: model.Query) -> QueryPlan:
     calls = _argument_checks(query)
     if not calls:
         return plan
+    status = Local("status")
     if query.points:
-        zero = ["for (std::size_t i = 0; i < count; ++i) {", f"    winds[i] = {plan.element_type}();", "}", "return;"]
-        lines = ["for (std::size_t i = 0; i < count; ++i) {"] + [f"    {call};" for call in calls] + ["}"]
+        zero = (Loop(Local("count"), (Assign(Element(Local("winds"), (Local("i"),), subscript=True), Make(plan.element_type)),)), Return())
+        lines = [Loop(Local("count"), tuple(Do(call) for call in calls))]
     else:
-        zero = [f"return {plan.return_type}({_ZERO_OF.get(query.kind, _ZERO)});"]
-        lines = [f"{call};" for call in calls]
-    prologue = ["status.clear();"] + lines + ["if (!status.is_ok()) {"] + ["    " + line for line in zero] + ["}"]
-    arguments = f"{plan.argument_expr}, status" if plan.argument_expr else ""
-    return dataclasses.replace(plan, parameter=f"{plan.parameter}, worldc::Status& status", body=tuple(prologue) + plan.body,
-                               argument_expr=arguments, checked=True)
+        zero = (Return(Make(plan.return_type, (_ZERO_OF.get(query.kind, _ZERO),))),)
+        lines = [Do(call) for call in calls]
+    prologue = (Do(Method(status, "clear")), *lines, UnlessOk(status, zero))
+    arguments = (*plan.arguments, status) if plan.arguments else ()
+    return dataclasses.replace(plan, parameters=(*plan.parameters, Param(T("Status"), "status", "ref")), body=prologue + plan.body,
+                               arguments=arguments, checked=True)
 
 
 # The zero of a query's result, by kind, when an argument is invalid (the others are vectors).
-_ZERO_OF = {"twist": "worldc::Twist()", "wrench": "worldc::Wrench()"}
+_ZERO_OF = {"twist": Make(TWIST), "wrench": Make(T("Wrench"))}
 
 
 def _summary(frame: model.Frame) -> str:
@@ -1269,32 +1350,31 @@ def _position_comment(frame: model.Frame) -> str:
     return f"of O_{frame.name} relative to {frame.pose_parent}: {units}"
 
 
-def _position_columns(query: str, result: str, representation: str, prefix: str) -> tuple[Column, ...]:
+def _position_columns(query: str, result, representation: str, prefix: str) -> tuple[Column, ...]:
     if representation == "wgs84":
-        reads = [("latitude", "rad", f"worldc::geodetic({result}).latitude"), ("longitude", "rad", f"worldc::geodetic({result}).longitude"),
-                 ("height", "m", f"worldc::geodetic({result}).height")]
-    elif representation == "spherical":
-        reads = [(c, UNIT_OF_KIND[k], f"{result}.spherical().{c}") for c, k in model.COORDINATES["spherical"]]
-    elif representation == "cylindrical":
-        reads = [(c, UNIT_OF_KIND[k], f"{result}.cylindrical().{c}") for c, k in model.COORDINATES["cylindrical"]]
+        geodetic = Call("geodetic", (result,))
+        reads = [("latitude", "rad", Field(geodetic, "latitude")), ("longitude", "rad", Field(geodetic, "longitude")),
+                 ("height", "m", Field(geodetic, "height"))]
+    elif representation in ("spherical", "cylindrical"):
+        reads = [(c, UNIT_OF_KIND[k], Field(Method(result, representation), c)) for c, k in model.COORDINATES[representation]]
     else:
-        reads = [(c, "m", f"{result}.{c}()") for c in "xyz"]
-    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} ({representation})", expr) for c, unit, expr in reads)
+        reads = [(c, "m", Method(result, c)) for c in "xyz"]
+    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} ({representation})", read) for c, unit, read in reads)
 
 
 def _wind_member(name: str) -> str:
     return f"wind_{name}_"
 
 
-def _vector_columns(query: str, result: str, prefix: str, unit: str, what: str) -> tuple[Column, ...]:
-    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} of the {what}", f"{result}.{c}()") for c in "xyz")
+def _vector_columns(query: str, result, prefix: str, unit: str, what: str) -> tuple[Column, ...]:
+    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} of the {what}", Method(result, c)) for c in "xyz")
 
 
-def _orientation_columns(query: str, result: str, representation: str, prefix: str) -> tuple[Column, ...]:
+def _orientation_columns(query: str, result, representation: str, prefix: str) -> tuple[Column, ...]:
     if representation == "euler321":
-        reads = [(c, "rad", f"{result}.euler321().{c}") for c in ("yaw", "pitch", "roll")]
+        reads = [(c, "rad", Field(Method(result, "euler321"), c)) for c in ("yaw", "pitch", "roll")]
     elif representation == "matrix":
-        reads = [(f"r{i + 1}{j + 1}", "1", f"{result}.matrix()({i}, {j})") for i in range(3) for j in range(3)]
+        reads = [(f"r{i + 1}{j + 1}", "1", Element(Method(result, "matrix"), (Integer(i), Integer(j)))) for i in range(3) for j in range(3)]
     else:
-        reads = [(c, "1", f"{result}.quaternion().{c}") for c in "wxyz"]
-    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} ({representation})", expr) for c, unit, expr in reads)
+        reads = [(c, "1", Field(Method(result, "quaternion"), c)) for c in "wxyz"]
+    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} ({representation})", read) for c, unit, read in reads)

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .plan_ir import lines as statement_lines
+
 MAX_SOURCES = 64
 
 # g++ -O2 time of a definition, in units of one line of View::step (about 0.36 ms), measured on the
@@ -45,13 +47,16 @@ def _all_units(plan) -> list[Unit]:
     def unit(kind, item, lines):
         return Unit(kind, item, FUNCTION_COST + LINE_COST.get(kind, 1) * lines)
 
+    def size(statements) -> int:
+        return sum(statement_lines(s) for s in statements)
+
     def body(kind, part_kind, b):
-        return [unit(kind, None, len(b.lines))] + [unit(part_kind, p, len(p.lines)) for p in b.parts]
+        return [unit(kind, None, size(b.statements))] + [unit(part_kind, p, size(p.statements)) for p in b.parts]
 
     return [*body("inputs", "inputs_part", plan.inputs_body), *body("view", "construct_part", plan.constructor_body),
-            *(unit("query", q, len(q.body)) for q in plan.queries), *body("step", "step_part", plan.step_body),
-            unit("world", None, len(plan.check_body.lines) + 10),
-            *(unit("check_part", p, len(p.lines)) for p in plan.check_body.parts)]
+            *(unit("query", q, size(q.body)) for q in plan.queries), *body("step", "step_part", plan.step_body),
+            unit("world", None, size(plan.check_body.statements) + 10),
+            *(unit("check_part", p, size(p.statements)) for p in plan.check_body.parts)]
 
 
 # The units that use the anonymous namespace's data.

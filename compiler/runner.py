@@ -104,7 +104,7 @@ def runtime_archive() -> Path:
 def build_program(world_plan) -> Path:
     """The compiled driver of a world, from the cache when its sources did not change."""
     files = emit.emit_world(world_plan)
-    files["main.cpp"] = emit.render("driver.cpp.j2", plan=world_plan)
+    files["main.cpp"] = emit.emit_driver(world_plan)
     archive = runtime_archive()
     digest = hashlib.sha256(str(archive).encode())
     for name in sorted(files):

@@ -54,24 +54,25 @@ View::View()
     : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul), aero_ReceiverAero_(make_aero_ReceiverAero())
 {
     worldc::to_vec3(worldc::cartesian(-20.1, 8.5, 1.2), p_TankerBody_HoseExit_);
+    worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0), R_TankerBody_TankerWake_);
+    worldc::to_vec3(worldc::cartesian(-30.0, 0.0, 0.0), p_TankerBody_TankerWake_);
+    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_HoseExit_, p_TankerWake_HoseExit_);
     worldc::to_vec3(worldc::cartesian(8.2, 0.6, -1.1), p_ReceiverBody_ProbeTip_);
     worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0), R_ReceiverBody_ReceiverHDU_);
     worldc::to_vec3(worldc::cartesian(6.0, 0.0, -0.5), p_ReceiverBody_ReceiverHDU_);
-    worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0), R_TankerBody_TankerWake_);
-    worldc::to_vec3(worldc::cartesian(-30.0, 0.0, 0.0), p_TankerBody_TankerWake_);
     worldc::to_vec3(worldc::cartesian(9.5, 0.0, 0.0), p_ReceiverBody_BowWave_);
+    worldc::negate_vector(p_ReceiverBody_BowWave_, p_BowWave_ReceiverBody_);
     worldc::subtract_vectors(p_ReceiverBody_ProbeTip_, p_ReceiverBody_BowWave_, p_BowWave_ProbeTip_);
     worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182, R_ECEF_GustOrigin_);
+    worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0), p_ECEF_GustOrigin_);
     worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0), R_GustOrigin_GustAxes_);
     worldc::compose_rotations(R_ECEF_GustOrigin_, R_GustOrigin_GustAxes_, R_ECEF_GustAxes_);
-    worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0), p_ECEF_GustOrigin_);
-    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_HoseExit_, p_TankerWake_HoseExit_);
-    worldc::negate_vector(p_ReceiverBody_BowWave_, p_BowWave_ReceiverAero_);
     wind_VerticalGust_.set(8.0, 106.68, 0.0, worldc::Vec3(0.0, 0.0, -1.0));
 }
 
 probe_in_drogue_type View::probe_in_drogue() const
 {
+    // R_TankerBody_ReceiverBody_: 'ProbeTip' has the axes of 'ReceiverBody' and 'Drogue' has the axes of 'TankerBody'
     return worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue>(worldc::Position<frame::ProbeTip, frame::Drogue, frame::Drogue>(p_Drogue_ProbeTip_), worldc::Orientation<frame::ProbeTip, frame::Drogue>(R_TankerBody_ReceiverBody_));
 }
 
@@ -82,7 +83,8 @@ probe_position_type View::probe_position() const
 
 receiver_in_tanker_type View::receiver_in_tanker() const
 {
-    return worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(worldc::Position<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(p_TankerBody_ReceiverBody_), worldc::Orientation<frame::ReceiverBody, frame::TankerBody>(R_TankerBody_ReceiverBody_));
+    // p_TankerBody_ReceiverCarriedNED_: 'ReceiverBody' has the origin of 'ReceiverCarriedNED'
+    return worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(worldc::Position<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(p_TankerBody_ReceiverCarriedNED_), worldc::Orientation<frame::ReceiverBody, frame::TankerBody>(R_TankerBody_ReceiverBody_));
 }
 
 drogue_in_hdu_type View::drogue_in_hdu() const
@@ -165,7 +167,7 @@ wind_at_probe_type View::wind_at_probe() const
     w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
     w += wind_ReceiverBowWave_.at(p_BowWave_ProbeTip_);  // wind 'ReceiverBowWave'
     w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
-    w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
+    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
@@ -175,7 +177,7 @@ wind_at_drogue_type View::wind_at_drogue() const
     w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  // wind 'TankerVortices'
     w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(p_BowWave_Drogue_);  // wind 'ReceiverBowWave'
     w += wind_Turbulence_.at(p_TankerBody_Drogue_);  // wind 'Turbulence'
-    w += R_GustAxes_TankerBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_Drogue_);  // wind 'VerticalGust'
+    w += R_TankerBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_Drogue_);  // wind 'VerticalGust'
     return worldc::WindAt<frame::Drogue, frame::TankerBody>(w);
 }
 
@@ -210,7 +212,7 @@ probe_turbulence_type View::probe_turbulence() const
 probe_gust_type View::probe_gust() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
+    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
@@ -220,7 +222,7 @@ probe_airflow_type View::probe_airflow() const
     w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
     w += wind_ReceiverBowWave_.at(p_BowWave_ProbeTip_);  // wind 'ReceiverBowWave'
     w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
-    w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
+    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
     w -= R_ECEF_ReceiverBody_.transpose() * worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, worldc::Twist(), worldc::Vec3::Zero(), p_ECEF_ProbeTip_).linear;  // minus the point's velocity relative to 'ECEF'
     return worldc::RelativeWindAt<frame::ProbeTip, frame::ReceiverBody>(w);
 }
@@ -244,7 +246,7 @@ void View::hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t c
         w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(R_TankerBody_TankerWake_.transpose() * points[i].xyz() + p_TankerWake_HoseExit_);  // wind 'TankerVortices'
         w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(R_TankerBody_ReceiverBody_.transpose() * points[i].xyz() + p_BowWave_HoseExit_);  // wind 'ReceiverBowWave'
         w += wind_Turbulence_.at(p_TankerBody_HoseExit_ + points[i].xyz());  // wind 'Turbulence'
-        w += R_GustAxes_TankerBody_.transpose() * wind_VerticalGust_.at(R_GustAxes_TankerBody_ * points[i].xyz() + p_GustAxes_HoseExit_);  // wind 'VerticalGust'
+        w += R_TankerBody_GustAxes_ * wind_VerticalGust_.at(R_TankerBody_GustAxes_.transpose() * points[i].xyz() + p_GustAxes_HoseExit_);  // wind 'VerticalGust'
         winds[i] = worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>(w);
     }
 }
@@ -309,42 +311,44 @@ void View::step(const Inputs& inputs)
     worldc::rotation_from_euler321(inputs.ReceiverBody.orientation, R_ReceiverCarriedNED_ReceiverBody_);
     // shared compositions
     worldc::compose_rotations(R_ECEF_TankerCarriedNED_, R_TankerCarriedNED_TankerBody_, R_ECEF_TankerBody_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_HoseExit_, p_ECEF_HoseExit_);
     worldc::add_vectors(p_TankerBody_HoseExit_, p_HoseExit_Drogue_, p_TankerBody_Drogue_);
     worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_Drogue_, p_ECEF_Drogue_);
+    worldc::compose_rotations(R_ECEF_TankerBody_, R_TankerBody_TankerWake_, R_ECEF_TankerWake_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_TankerWake_, p_ECEF_TankerWake_);
+    worldc::compose_rotations(R_TankerCarriedNED_TankerBody_, R_TankerBody_TankerWake_, R_TankerCarriedNED_TankerWake_);
+    worldc::rotate(R_TankerCarriedNED_TankerBody_, p_TankerBody_TankerWake_, p_TankerCarriedNED_TankerWake_);
     worldc::compose_rotations(R_ECEF_ReceiverCarriedNED_, R_ReceiverCarriedNED_ReceiverBody_, R_ECEF_ReceiverBody_);
     worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ProbeTip_, p_ECEF_ProbeTip_);
     worldc::compose_rotations(R_ECEF_ReceiverBody_, R_ReceiverBody_ReceiverHDU_, R_ECEF_ReceiverHDU_);
     worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ReceiverHDU_, p_ECEF_ReceiverHDU_);
-    worldc::compose_rotations(R_TankerCarriedNED_TankerBody_, R_TankerBody_TankerWake_, R_TankerCarriedNED_TankerWake_);
-    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_HoseExit_, p_ECEF_HoseExit_);
-    worldc::compose_rotations(R_ECEF_TankerBody_, R_TankerBody_TankerWake_, R_ECEF_TankerWake_);
-    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_TankerWake_, p_ECEF_TankerWake_);
     worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_BowWave_, p_ECEF_BowWave_);
     // relative poses of the queries
-    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_Drogue_, p_ECEF_ProbeTip_, p_Drogue_ProbeTip_);
-    worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverBody_, R_TankerBody_ReceiverBody_);
-    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_, p_TankerBody_ReceiverBody_);
-    worldc::relative_position(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, p_ECEF_Drogue_, p_ReceiverHDU_Drogue_);
-    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ProbeTip_, p_TankerWake_ProbeTip_);
-    worldc::relative_rotation(R_ECEF_TankerWake_, R_ECEF_ReceiverBody_, R_TankerWake_ReceiverBody_);
-    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_, p_TankerBody_ProbeTip_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ProbeTip_, p_GustAxes_ProbeTip_);
-    worldc::relative_rotation(R_ECEF_GustAxes_, R_ECEF_ReceiverBody_, R_GustAxes_ReceiverBody_);
-    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_Drogue_, p_TankerWake_Drogue_);
-    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_Drogue_, p_BowWave_Drogue_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_Drogue_, p_GustAxes_Drogue_);
-    worldc::relative_rotation(R_ECEF_GustAxes_, R_ECEF_TankerBody_, R_GustAxes_TankerBody_);
     worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_HoseExit_, p_BowWave_HoseExit_);
     worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_HoseExit_, p_GustAxes_HoseExit_);
-    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ReceiverCarriedNED_, p_TankerWake_ReceiverAero_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ReceiverCarriedNED_, p_GustAxes_ReceiverAero_);
+    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_Drogue_, p_TankerWake_Drogue_);
+    worldc::relative_position(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, p_ECEF_Drogue_, p_ReceiverHDU_Drogue_);
+    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_Drogue_, p_BowWave_Drogue_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_Drogue_, p_GustAxes_Drogue_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_, p_TankerBody_ReceiverCarriedNED_);
+    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ReceiverCarriedNED_, p_TankerWake_ReceiverCarriedNED_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ReceiverCarriedNED_, p_GustAxes_ReceiverCarriedNED_);
+    worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverBody_, R_TankerBody_ReceiverBody_);
+    worldc::relative_rotation(R_ECEF_TankerWake_, R_ECEF_ReceiverBody_, R_TankerWake_ReceiverBody_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_, p_TankerBody_ProbeTip_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_Drogue_, p_ECEF_ProbeTip_, p_Drogue_ProbeTip_);
+    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ProbeTip_, p_TankerWake_ProbeTip_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ProbeTip_, p_GustAxes_ProbeTip_);
+    worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverHDU_, R_TankerBody_ReceiverHDU_);
+    worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_GustAxes_, R_TankerBody_GustAxes_);
+    worldc::relative_rotation(R_ECEF_ReceiverBody_, R_ECEF_GustAxes_, R_ReceiverBody_GustAxes_);
     // twists along the twist tree
-    twist_ECEF_ReceiverBody_ = worldc::Twist(R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.angular_velocity), R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.velocity));
-    twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ProbeTip_, worldc::Twist());
+    twist_ECEF_TankerCarriedNED_ = worldc::Twist(R_ECEF_TankerCarriedNED_ * worldc::transport_rate_ned(inputs.TankerCarriedNED.position.latitude, inputs.TankerCarriedNED.position.height, worldc::to_vec3(inputs.TankerCarriedNED.velocity)), R_ECEF_TankerCarriedNED_ * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
     twist_ECEF_TankerBody_ = worldc::Twist(R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.angular_velocity), R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity));
     twist_ECEF_HoseExit_ = worldc::chain_twist(twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_HoseExit_, worldc::Twist());
     twist_ECEF_Drogue_ = worldc::chain_twist(twist_ECEF_HoseExit_, p_ECEF_HoseExit_, p_ECEF_Drogue_, worldc::Twist(worldc::Vec3::Zero(), R_ECEF_TankerBody_ * worldc::to_vec3(inputs.Drogue.velocity)));
-    twist_ECEF_TankerCarriedNED_ = worldc::Twist(R_ECEF_TankerCarriedNED_ * worldc::transport_rate_ned(inputs.TankerCarriedNED.position.latitude, inputs.TankerCarriedNED.position.height, worldc::to_vec3(inputs.TankerCarriedNED.velocity)), R_ECEF_TankerCarriedNED_ * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
+    twist_ECEF_ReceiverBody_ = worldc::Twist(R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.angular_velocity), R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.velocity));
+    twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ProbeTip_, worldc::Twist());
     twist_ECEF_ReceiverHDU_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverHDU_, worldc::Twist());
     twist_ECEF_ReceiverAero_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverCarriedNED_, worldc::Twist());
     // wind 'TankerVortices'
@@ -360,10 +364,10 @@ void View::step(const Inputs& inputs)
     for (std::size_t i = 0; i < 60; ++i) {
         const worldc::Vec3& p = aero_ReceiverAero_.strip(i).control_point;
         worldc::Vec3 w = worldc::Vec3::Zero();
-        w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(R_TankerWake_ReceiverBody_ * p + p_TankerWake_ReceiverAero_);  // wind 'TankerVortices'
-        w += wind_ReceiverBowWave_.at(p_BowWave_ReceiverAero_ + p);  // wind 'ReceiverBowWave'
-        w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(R_TankerBody_ReceiverBody_ * p + p_TankerBody_ReceiverBody_);  // wind 'Turbulence'
-        w += R_GustAxes_ReceiverBody_.transpose() * wind_VerticalGust_.at(R_GustAxes_ReceiverBody_ * p + p_GustAxes_ReceiverAero_);  // wind 'VerticalGust'
+        w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(R_TankerWake_ReceiverBody_ * p + p_TankerWake_ReceiverCarriedNED_);  // wind 'TankerVortices'
+        w += wind_ReceiverBowWave_.at(p_BowWave_ReceiverBody_ + p);  // wind 'ReceiverBowWave'
+        w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(R_TankerBody_ReceiverBody_ * p + p_TankerBody_ReceiverCarriedNED_);  // wind 'Turbulence'
+        w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(R_ReceiverBody_GustAxes_.transpose() * p + p_GustAxes_ReceiverCarriedNED_);  // wind 'VerticalGust'
         aero_wind_ReceiverAero_[i] = w;
     }
     aero_ReceiverAero_.step(aero_wind_ReceiverAero_, twist_ECEF_ReceiverAero_.rotated(R_ECEF_ReceiverBody_.transpose()), 0.55);

@@ -210,19 +210,19 @@ private:
 
     // Constant poses, folded once at construction.
     worldc::Vec3 p_TankerBody_HoseExit_;  // position of O_HoseExit relative to O_TankerBody, in TankerBody axes (constant)
+    worldc::Mat3 R_TankerBody_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerBody' (constant)
+    worldc::Vec3 p_TankerBody_TankerWake_;  // position of O_TankerWake relative to O_TankerBody, in TankerBody axes (constant)
+    worldc::Vec3 p_TankerWake_HoseExit_;  // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through 'TankerBody' (constant)
     worldc::Vec3 p_ReceiverBody_ProbeTip_;  // position of O_ProbeTip relative to O_ReceiverBody, in ReceiverBody axes (constant)
     worldc::Mat3 R_ReceiverBody_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ReceiverBody' (constant)
     worldc::Vec3 p_ReceiverBody_ReceiverHDU_;  // position of O_ReceiverHDU relative to O_ReceiverBody, in ReceiverBody axes (constant)
-    worldc::Mat3 R_TankerBody_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerBody' (constant)
-    worldc::Vec3 p_TankerBody_TankerWake_;  // position of O_TankerWake relative to O_TankerBody, in TankerBody axes (constant)
     worldc::Vec3 p_ReceiverBody_BowWave_;  // position of O_BowWave relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Vec3 p_BowWave_ReceiverBody_;  // position of O_ReceiverBody relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
     worldc::Vec3 p_BowWave_ProbeTip_;  // position of O_ProbeTip relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
     worldc::Mat3 R_ECEF_GustOrigin_;  // orientation of 'GustOrigin' relative to 'ECEF' (constant)
+    worldc::Vec3 p_ECEF_GustOrigin_;  // position of O_GustOrigin relative to O_ECEF, in ECEF axes (constant)
     worldc::Mat3 R_GustOrigin_GustAxes_;  // orientation of 'GustAxes' relative to 'GustOrigin' (constant)
     worldc::Mat3 R_ECEF_GustAxes_;  // orientation of 'GustAxes' relative to 'ECEF' (constant)
-    worldc::Vec3 p_ECEF_GustOrigin_;  // position of O_GustOrigin relative to O_ECEF, in ECEF axes (constant)
-    worldc::Vec3 p_TankerWake_HoseExit_;  // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through 'TankerBody' (constant)
-    worldc::Vec3 p_BowWave_ReceiverAero_;  // position of O_ReceiverAero relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
 
     // Moving edges, one per moving frame.
     worldc::Vec3 p_ECEF_TankerCarriedNED_;  // position of O_TankerCarriedNED relative to O_ECEF, in ECEF axes, updated each step
@@ -235,36 +235,38 @@ private:
 
     // Compositions shared by the queries, each computed once per step.
     worldc::Mat3 R_ECEF_TankerBody_;  // orientation of 'TankerBody' relative to 'ECEF'
+    worldc::Vec3 p_ECEF_HoseExit_;  // position of O_HoseExit relative to O_ECEF, in ECEF axes
     worldc::Vec3 p_TankerBody_Drogue_;  // position of O_Drogue relative to O_TankerBody, in TankerBody axes
     worldc::Vec3 p_ECEF_Drogue_;  // position of O_Drogue relative to O_ECEF, in ECEF axes
+    worldc::Mat3 R_ECEF_TankerWake_;  // orientation of 'TankerWake' relative to 'ECEF'
+    worldc::Vec3 p_ECEF_TankerWake_;  // position of O_TankerWake relative to O_ECEF, in ECEF axes
+    worldc::Mat3 R_TankerCarriedNED_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerCarriedNED'
+    worldc::Vec3 p_TankerCarriedNED_TankerWake_;  // position of O_TankerWake relative to O_TankerCarriedNED, in TankerCarriedNED axes
     worldc::Mat3 R_ECEF_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'ECEF'
     worldc::Vec3 p_ECEF_ProbeTip_;  // position of O_ProbeTip relative to O_ECEF, in ECEF axes
     worldc::Mat3 R_ECEF_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ECEF'
     worldc::Vec3 p_ECEF_ReceiverHDU_;  // position of O_ReceiverHDU relative to O_ECEF, in ECEF axes
-    worldc::Mat3 R_TankerCarriedNED_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerCarriedNED'
-    worldc::Vec3 p_ECEF_HoseExit_;  // position of O_HoseExit relative to O_ECEF, in ECEF axes
-    worldc::Mat3 R_ECEF_TankerWake_;  // orientation of 'TankerWake' relative to 'ECEF'
-    worldc::Vec3 p_ECEF_TankerWake_;  // position of O_TankerWake relative to O_ECEF, in ECEF axes
     worldc::Vec3 p_ECEF_BowWave_;  // position of O_BowWave relative to O_ECEF, in ECEF axes
 
     // Relative poses of the queries.
-    worldc::Vec3 p_Drogue_ProbeTip_;  // position of O_ProbeTip relative to O_Drogue, in Drogue axes, through 'ECEF'
-    worldc::Mat3 R_TankerBody_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerBody'
-    worldc::Vec3 p_TankerBody_ReceiverBody_;  // position of O_ReceiverBody relative to O_TankerBody, in TankerBody axes, through 'ECEF'
-    worldc::Vec3 p_ReceiverHDU_Drogue_;  // position of O_Drogue relative to O_ReceiverHDU, in ReceiverHDU axes, through 'ECEF'
-    worldc::Vec3 p_TankerWake_ProbeTip_;  // position of O_ProbeTip relative to O_TankerWake, in TankerWake axes, through 'ECEF'
-    worldc::Mat3 R_TankerWake_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerWake'
-    worldc::Vec3 p_TankerBody_ProbeTip_;  // position of O_ProbeTip relative to O_TankerBody, in TankerBody axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_ProbeTip_;  // position of O_ProbeTip relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Mat3 R_GustAxes_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'GustAxes'
-    worldc::Vec3 p_TankerWake_Drogue_;  // position of O_Drogue relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
-    worldc::Vec3 p_BowWave_Drogue_;  // position of O_Drogue relative to O_BowWave, in BowWave axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_Drogue_;  // position of O_Drogue relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Mat3 R_GustAxes_TankerBody_;  // orientation of 'TankerBody' relative to 'GustAxes'
     worldc::Vec3 p_BowWave_HoseExit_;  // position of O_HoseExit relative to O_BowWave, in BowWave axes, through 'ECEF'
     worldc::Vec3 p_GustAxes_HoseExit_;  // position of O_HoseExit relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Vec3 p_TankerWake_ReceiverAero_;  // position of O_ReceiverAero relative to O_TankerWake, in TankerWake axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_ReceiverAero_;  // position of O_ReceiverAero relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_Drogue_;  // position of O_Drogue relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
+    worldc::Vec3 p_ReceiverHDU_Drogue_;  // position of O_Drogue relative to O_ReceiverHDU, in ReceiverHDU axes, through 'ECEF'
+    worldc::Vec3 p_BowWave_Drogue_;  // position of O_Drogue relative to O_BowWave, in BowWave axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_Drogue_;  // position of O_Drogue relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_TankerBody_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_TankerBody, in TankerBody axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_TankerWake, in TankerWake axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Mat3 R_TankerBody_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerBody'
+    worldc::Mat3 R_TankerWake_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerWake'
+    worldc::Vec3 p_TankerBody_ProbeTip_;  // position of O_ProbeTip relative to O_TankerBody, in TankerBody axes, through 'ECEF'
+    worldc::Vec3 p_Drogue_ProbeTip_;  // position of O_ProbeTip relative to O_Drogue, in Drogue axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_ProbeTip_;  // position of O_ProbeTip relative to O_TankerWake, in TankerWake axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_ProbeTip_;  // position of O_ProbeTip relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Mat3 R_TankerBody_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'TankerBody'
+    worldc::Mat3 R_TankerBody_GustAxes_;  // orientation of 'GustAxes' relative to 'TankerBody'
+    worldc::Mat3 R_ReceiverBody_GustAxes_;  // orientation of 'GustAxes' relative to 'ReceiverBody'
 
     // Wind fields, each written in its frame's local coordinates.
     worldc::wind::VortexPair wind_TankerVortices_;  // wind 'TankerVortices' (vortex_pair), in 'TankerWake'
@@ -277,12 +279,12 @@ private:
     worldc::Vec3 aero_wind_ReceiverAero_[60];  // aero 'ReceiverAero': wind at each control point, in its axes
 
     // Twists along the twist tree, each computed once per step.
-    worldc::Twist twist_ECEF_ReceiverBody_;  // twist of 'ReceiverBody' relative to 'ECEF', at O_ReceiverBody, in ECEF axes
-    worldc::Twist twist_ECEF_ProbeTip_;  // twist of 'ProbeTip' relative to 'ECEF', at O_ProbeTip, in ECEF axes
+    worldc::Twist twist_ECEF_TankerCarriedNED_;  // twist of 'TankerCarriedNED' relative to 'ECEF', at O_TankerCarriedNED, in ECEF axes
     worldc::Twist twist_ECEF_TankerBody_;  // twist of 'TankerBody' relative to 'ECEF', at O_TankerBody, in ECEF axes
     worldc::Twist twist_ECEF_HoseExit_;  // twist of 'HoseExit' relative to 'ECEF', at O_HoseExit, in ECEF axes
     worldc::Twist twist_ECEF_Drogue_;  // twist of 'Drogue' relative to 'ECEF', at O_Drogue, in ECEF axes
-    worldc::Twist twist_ECEF_TankerCarriedNED_;  // twist of 'TankerCarriedNED' relative to 'ECEF', at O_TankerCarriedNED, in ECEF axes
+    worldc::Twist twist_ECEF_ReceiverBody_;  // twist of 'ReceiverBody' relative to 'ECEF', at O_ReceiverBody, in ECEF axes
+    worldc::Twist twist_ECEF_ProbeTip_;  // twist of 'ProbeTip' relative to 'ECEF', at O_ProbeTip, in ECEF axes
     worldc::Twist twist_ECEF_ReceiverHDU_;  // twist of 'ReceiverHDU' relative to 'ECEF', at O_ReceiverHDU, in ECEF axes
     worldc::Twist twist_ECEF_ReceiverAero_;  // twist of 'ReceiverAero' relative to 'ECEF', at O_ReceiverAero, in ECEF axes
 };

@@ -52,11 +52,11 @@ Inputs::Inputs()
 
 View::View()
 {
-    worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5), R_GimbalYaw_Camera_);
-    worldc::to_vec3(worldc::cartesian(0.3, 0.0, 0.15), p_Body_GimbalBase_);
-    worldc::to_vec3(worldc::cartesian(0.04, 0.0, 0.02), p_GimbalYaw_Camera_);
-    worldc::to_vec3(worldc::cartesian(120.0, -40.0, 0.0), p_Airfield_Runway_);
     worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0), R_Airfield_Runway_);
+    worldc::to_vec3(worldc::cartesian(120.0, -40.0, 0.0), p_Airfield_Runway_);
+    worldc::to_vec3(worldc::cartesian(0.3, 0.0, 0.15), p_Body_GimbalBase_);
+    worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5), R_GimbalYaw_Camera_);
+    worldc::to_vec3(worldc::cartesian(0.04, 0.0, 0.02), p_GimbalYaw_Camera_);
     worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1), p_Body_Antenna_);
     worldc::to_vec3(worldc::cartesian(0.0, 0.0, 100.0), point_camera_twist_);
     wind_SurfaceWind_.set(6.0, 0.6096, 3.490658503988659);
@@ -92,7 +92,7 @@ ray_in_runway_type View::ray_in_runway(const worldc::Point<frame::Camera>& at, w
     if (!status.is_ok()) {
         return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(worldc::Vec3::Zero());
     }
-    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(worldc::rotate(R_Airfield_Runway_, worldc::transform_point(R_Camera_Runway_.transpose(), p_Runway_Camera_, at.xyz())));
+    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(worldc::rotate(R_Airfield_Runway_, worldc::transform_point(R_Runway_Camera_, p_Runway_Camera_, at.xyz())));
 }
 
 camera_attitude_type View::camera_attitude() const
@@ -149,7 +149,7 @@ camera_airflow_type View::camera_airflow() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
     w += R_Airfield_Camera_.transpose() * wind_SurfaceWind_.at(p_Airfield_Camera_);  // wind 'SurfaceWind'
-    w += R_Camera_Runway_ * wind_TerrainFlow_.at(p_Runway_Camera_);  // wind 'TerrainFlow'
+    w += R_Runway_Camera_.transpose() * wind_TerrainFlow_.at(p_Runway_Camera_);  // wind 'TerrainFlow'
     w += R_Airfield_Camera_.transpose() * wind_Breeze_.at(p_Airfield_Camera_);  // wind 'Breeze'
     w -= R_Airfield_Camera_.transpose() * worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), p_Airfield_Camera_).linear;  // minus the point's velocity relative to 'Airfield'
     return worldc::RelativeWindAt<frame::Camera, frame::Camera>(w);
@@ -172,19 +172,19 @@ void View::step(const Inputs& inputs)
     // frame 'Target'
     worldc::cartesian_from_spherical(inputs.Target.position, p_Runway_Target_);
     // shared compositions
+    worldc::compose_positions(p_Airfield_Body_, R_Airfield_Body_, p_Body_GimbalBase_, p_Airfield_GimbalBase_);
     worldc::compose_rotations(R_Airfield_Body_, R_GimbalBase_GimbalYaw_, R_Airfield_GimbalYaw_);
     worldc::compose_rotations(R_Airfield_GimbalYaw_, R_GimbalYaw_Camera_, R_Airfield_Camera_);
-    worldc::compose_positions(p_Airfield_Body_, R_Airfield_Body_, p_Body_GimbalBase_, p_Airfield_GimbalBase_);
     worldc::compose_positions(p_Airfield_GimbalBase_, R_Airfield_GimbalYaw_, p_GimbalYaw_Camera_, p_Airfield_Camera_);
-    worldc::compose_positions(p_Airfield_Runway_, R_Airfield_Runway_, p_Runway_Target_, p_Airfield_Target_);
     worldc::compose_rotations(R_GimbalBase_GimbalYaw_, R_GimbalYaw_Camera_, R_Body_Camera_);
     worldc::compose_positions(p_Body_GimbalBase_, R_GimbalBase_GimbalYaw_, p_GimbalYaw_Camera_, p_Body_Camera_);
+    worldc::compose_positions(p_Airfield_Runway_, R_Airfield_Runway_, p_Runway_Target_, p_Airfield_Target_);
     // relative poses of the queries
-    worldc::relative_position(R_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_, p_Camera_Target_);
-    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Body_, p_Runway_Body_);
-    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Camera_, p_Runway_Camera_);
-    worldc::relative_rotation(R_Airfield_Camera_, R_Airfield_Runway_, R_Camera_Runway_);
     worldc::relative_rotation(R_Airfield_Runway_, R_Airfield_Body_, R_Runway_Body_);
+    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Body_, p_Runway_Body_);
+    worldc::relative_rotation(R_Airfield_Runway_, R_Airfield_Camera_, R_Runway_Camera_);
+    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Camera_, p_Runway_Camera_);
+    worldc::relative_position(R_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_, p_Camera_Target_);
     // twists along the twist tree
     twist_Airfield_Body_ = worldc::Twist(R_Airfield_Body_ * worldc::to_vec3(inputs.Body.angular_velocity), worldc::to_vec3(inputs.Body.velocity));
     twist_Airfield_GimbalBase_ = worldc::chain_twist(twist_Airfield_Body_, p_Airfield_Body_, p_Airfield_GimbalBase_, worldc::Twist());

@@ -121,11 +121,11 @@ private:
     void step(const Inputs& inputs);  // all updates, parents first; inputs already validated
 
     // Constant poses, folded once at construction.
-    worldc::Mat3 R_GimbalYaw_Camera_;  // orientation of 'Camera' relative to 'GimbalYaw' (constant)
-    worldc::Vec3 p_Body_GimbalBase_;  // position of O_GimbalBase relative to O_Body, in Body axes (constant)
-    worldc::Vec3 p_GimbalYaw_Camera_;  // position of O_Camera relative to O_GimbalYaw, in GimbalYaw axes (constant)
-    worldc::Vec3 p_Airfield_Runway_;  // position of O_Runway relative to O_Airfield, in Airfield axes (constant)
     worldc::Mat3 R_Airfield_Runway_;  // orientation of 'Runway' relative to 'Airfield' (constant)
+    worldc::Vec3 p_Airfield_Runway_;  // position of O_Runway relative to O_Airfield, in Airfield axes (constant)
+    worldc::Vec3 p_Body_GimbalBase_;  // position of O_GimbalBase relative to O_Body, in Body axes (constant)
+    worldc::Mat3 R_GimbalYaw_Camera_;  // orientation of 'Camera' relative to 'GimbalYaw' (constant)
+    worldc::Vec3 p_GimbalYaw_Camera_;  // position of O_Camera relative to O_GimbalYaw, in GimbalYaw axes (constant)
     worldc::Vec3 p_Body_Antenna_;  // position of O_Antenna relative to O_Body, in Body axes (constant)
     worldc::Vec3 point_camera_twist_;  // the point of query 'camera_twist', in Camera coordinates
 
@@ -136,20 +136,20 @@ private:
     worldc::Vec3 p_Runway_Target_;  // position of O_Target relative to O_Runway, in Runway axes, updated each step
 
     // Compositions shared by the queries, each computed once per step.
+    worldc::Vec3 p_Airfield_GimbalBase_;  // position of O_GimbalBase relative to O_Airfield, in Airfield axes
     worldc::Mat3 R_Airfield_GimbalYaw_;  // orientation of 'GimbalYaw' relative to 'Airfield'
     worldc::Mat3 R_Airfield_Camera_;  // orientation of 'Camera' relative to 'Airfield'
-    worldc::Vec3 p_Airfield_GimbalBase_;  // position of O_GimbalBase relative to O_Airfield, in Airfield axes
     worldc::Vec3 p_Airfield_Camera_;  // position of O_Camera relative to O_Airfield, in Airfield axes
-    worldc::Vec3 p_Airfield_Target_;  // position of O_Target relative to O_Airfield, in Airfield axes
     worldc::Mat3 R_Body_Camera_;  // orientation of 'Camera' relative to 'Body'
     worldc::Vec3 p_Body_Camera_;  // position of O_Camera relative to O_Body, in Body axes
+    worldc::Vec3 p_Airfield_Target_;  // position of O_Target relative to O_Airfield, in Airfield axes
 
     // Relative poses of the queries.
-    worldc::Vec3 p_Camera_Target_;  // position of O_Target relative to O_Camera, in Camera axes, through 'Airfield'
-    worldc::Vec3 p_Runway_Body_;  // position of O_Body relative to O_Runway, in Runway axes, through 'Airfield'
-    worldc::Vec3 p_Runway_Camera_;  // position of O_Camera relative to O_Runway, in Runway axes, through 'Airfield'
-    worldc::Mat3 R_Camera_Runway_;  // orientation of 'Runway' relative to 'Camera'
     worldc::Mat3 R_Runway_Body_;  // orientation of 'Body' relative to 'Runway'
+    worldc::Vec3 p_Runway_Body_;  // position of O_Body relative to O_Runway, in Runway axes, through 'Airfield'
+    worldc::Mat3 R_Runway_Camera_;  // orientation of 'Camera' relative to 'Runway'
+    worldc::Vec3 p_Runway_Camera_;  // position of O_Camera relative to O_Runway, in Runway axes, through 'Airfield'
+    worldc::Vec3 p_Camera_Target_;  // position of O_Target relative to O_Camera, in Camera axes, through 'Airfield'
 
     // Wind fields, each written in its frame's local coordinates.
     worldc::wind::LogShear wind_SurfaceWind_;  // wind 'SurfaceWind' (log_shear), in 'Airfield'

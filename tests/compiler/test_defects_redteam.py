@@ -334,7 +334,7 @@ def test_driver_of_600_queries_compiles_with_clang_pedantic(tmp_path):
     (tmp_path / "big.world").write_text(SMALL_WORLD + queries)
     _, plan = pipeline.plan_world(str(tmp_path / "big.world"))
     files = emit.emit_world(plan)
-    files["main.cpp"] = emit.render("driver.cpp.j2", plan=plan)
+    files["main.cpp"] = emit.emit_driver(plan)
     assert sum(len(c.output_columns) for c in plan.queries) > 4000
     emit.write_files(tmp_path / "out", files)
     for name in ("main.cpp", plan.source):

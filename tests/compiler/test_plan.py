@@ -6,6 +6,22 @@ from __future__ import annotations
 from pathlib import Path
 
 from compiler import pipeline
+from compiler.spell import Speller
+
+_SPELL = Speller("w")
+
+
+def text(statement) -> str:
+    """A planned statement as C++, without its ';'."""
+    return _SPELL.statement(statement)[0].rstrip(";")
+
+
+def target(statement) -> str:
+    return _SPELL.expr(statement.target)
+
+
+def body(query) -> tuple[str, ...]:
+    return tuple(_SPELL.statements(query.body))
 
 
 def _plan(tmp_path: Path, text: str):
@@ -36,15 +52,16 @@ query d = orientation of F3 relative_to Mover
 
 def test_fixed_chains_fold_into_one_constant_per_path(tmp_path):
     plan = _plan(tmp_path, CHAIN)
-    constants = {m.name: a.statement for m, a in zip(plan.constants, plan.constant_init)}
+    constants = {m.name: text(a) for m, a in zip(plan.constants, plan.constant_init)}
     assert constants["p_Mover_F3_"] == "worldc::compose_positions(p_Mover_F1_, R_F1_F2_, p_F2_F3_, p_Mover_F3_)"
     # Per step, F3 relative to the root costs one vector sum, however long the fixed chain below Mover
-    # (a pure translation): its orientation is the constant R_F1_F2_ itself.
-    updates = {a.target: a.statement for a in plan.composite_updates}
+    # (a pure translation): its orientation is the constant R_F1_F2_ itself. F2, a pure rotation, has
+    # the origin of F1: the sum that places it is named after F1, whose position it adds.
+    updates = {target(a): text(a) for a in plan.composite_updates}
     assert updates == {"p_RootFrame_F3_": "worldc::add_vectors(p_RootFrame_Mover_, p_Mover_F3_, p_RootFrame_F3_)",
-                       "p_RootFrame_F2_": "worldc::add_vectors(p_RootFrame_Mover_, p_Mover_F1_, p_RootFrame_F2_)"}
+                       "p_RootFrame_F1_": "worldc::add_vectors(p_RootFrame_Mover_, p_Mover_F1_, p_RootFrame_F1_)"}
     # A query entirely inside a fixed chain is a constant: nothing per step.
-    assert all("Mover" not in a.target for a in plan.query_updates)
+    assert all("Mover" not in target(a) for a in plan.query_updates)
 
 
 def test_each_moving_edge_once_and_parents_first(tmp_path):
@@ -56,14 +73,15 @@ def test_each_moving_edge_once_and_parents_first(tmp_path):
 
 def test_shared_sub_paths_are_computed_once(tmp_path):
     plan = _plan(tmp_path, CHAIN)
-    values = [a.value for a in plan.composite_updates] + [a.value for a in plan.query_updates]
+    values = [text(a) for a in plan.composite_updates] + [text(a) for a in plan.query_updates]
     assert len(values) == len(set(values))
-    targets = [a.target for a in plan.composite_updates]
+    targets = [target(a) for a in plan.composite_updates]
     assert targets.count("p_RootFrame_F3_") == 1
-    # Query c reuses the root-relative position of F3 computed for query a.
-    assert [a.statement for a in plan.query_updates] == [
+    # Query c reuses the root-relative position of F3 computed for query a. The rotation between F2 and
+    # Other is kept relative to the earlier frame of the file, F2, whichever query asks first.
+    assert [text(a) for a in plan.query_updates] == [
         "worldc::rotate_back(R_RootFrame_Other_, p_RootFrame_F3_, p_Other_F3_)",
-        "worldc::relative_rotation(R_RootFrame_Other_, R_F1_F2_, R_Other_F2_)"]
+        "worldc::relative_rotation(R_F1_F2_, R_RootFrame_Other_, R_F2_Other_)"]
 
 
 def test_pure_rotations_and_translations_share_parts(tmp_path):
@@ -83,17 +101,18 @@ query a = pose of Drogue relative_to Probe in Probe
 query b = orientation of Body relative_to Probe
 query c = position of Drogue relative_to RootFrame in RootFrame
 """)
-    steps = [a.statement for a in plan.composite_updates + plan.query_updates]
+    steps = [text(a) for a in plan.composite_updates + plan.query_updates]
     # Body's edge is a rotation: Body keeps Ned's origin. Hose and Drogue are translations: they keep
     # Body's axes, so Drogue relative to Probe (which has Ned's axes) has Body's orientation, by no
     # product at all; their offsets add up in Body's axes, rotated once for each top that asks.
+    # In the order of the frames they place (then of their references), each after what it reads.
     assert steps == [
-        "worldc::add_vectors(p_Body_Hose_, p_Hose_Drogue_, p_Body_Drogue_)",
-        "worldc::rotate(R_Ned_Body_, p_Body_Drogue_, p_Ned_Drogue_)",
         "worldc::compose_rotations(R_RootFrame_Ned_, R_Ned_Body_, R_RootFrame_Body_)",
+        "worldc::add_vectors(p_Body_Hose_, p_Hose_Drogue_, p_Body_Drogue_)",
         "worldc::compose_positions(p_RootFrame_Ned_, R_RootFrame_Body_, p_Body_Drogue_, p_RootFrame_Drogue_)",
+        "worldc::rotate(R_Ned_Body_, p_Body_Drogue_, p_Ned_Drogue_)",
         "worldc::subtract_vectors(p_Ned_Drogue_, p_Ned_Probe_, p_Probe_Drogue_)"]
-    assert [q.body for q in plan.queries][:2] == [
+    assert [body(q) for q in plan.queries][:2] == [
         ("return worldc::Pose<frame::Drogue, frame::Probe, frame::Probe>(worldc::Position<frame::Drogue, frame::Probe, frame::Probe>("
          "p_Probe_Drogue_), worldc::Orientation<frame::Drogue, frame::Probe>(R_Ned_Body_));",),
         ("return worldc::Orientation<frame::Body, frame::Probe>(R_Ned_Body_);",)]
@@ -112,7 +131,7 @@ frame B1 : B
 query x = pose of B relative_to A in A
 query y = pose of B1 relative_to A1 in A1
 """)
-    rotations = [a.statement for a in plan.query_updates if "relative_rotation" in a.statement]
+    rotations = [text(a) for a in plan.query_updates if "relative_rotation" in text(a)]
     assert rotations == ["worldc::relative_rotation(R_RootFrame_A_, R_RootFrame_B_, R_A_B_)"]
 
 
@@ -128,9 +147,9 @@ query q = pose of A relative_to B in B
 """)
     # Top's own edge cancels out: the relative pose uses only A's and B's edges; A's rotation relative
     # to B is B's transposed, no member.
-    assert [a.statement for a in plan.query_updates] == ["worldc::rotate_back(R_Top_B_, p_Top_A_, p_B_A_)"]
+    assert [text(a) for a in plan.query_updates] == ["worldc::rotate_back(R_Top_B_, p_Top_A_, p_B_A_)"]
     assert plan.composite_updates == ()
-    assert "R_Top_B_.transpose()" in plan.queries[0].body[0]
+    assert "R_Top_B_.transpose()" in body(plan.queries[0])[0]
 
 
 def test_member_names_stay_unique_when_frame_names_collide(tmp_path):

@@ -229,7 +229,7 @@ def test_world_names_near_the_global_names_compile_with_gcc_and_clang(tmp_path):
         includes.append(f'#include "{tmp_path / name / name}.cpp"\n')
     # One driver after every world: its helpers' unqualified uses would be ambiguous with a world's namespace.
     _, plan = pipeline.plan_world(str(tmp_path / f"{names[0]}.world"))
-    (tmp_path / names[0] / "main.cpp").write_text(emit.render("driver.cpp.j2", plan=plan))
+    (tmp_path / names[0] / "main.cpp").write_text(emit.emit_driver(plan))
     unit = tmp_path / "worlds.cpp"
     unit.write_text("".join(includes) + f'#include "{tmp_path / names[0]}/main.cpp"\n')
     failures = _compile_failures(unit)
@@ -273,7 +273,7 @@ def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_pat
     text = source.read_text()
     _, plan = pipeline.plan_world(str(source))
     files = emit.emit_world(plan)
-    files["main.cpp"] = emit.render("driver.cpp.j2", plan=plan)
+    files["main.cpp"] = emit.emit_driver(plan)
     words = set().union(*(re.findall(r"\b[A-Za-z][A-Za-z0-9_]*\b", t) for t in files.values()))
     declared = set(re.findall(r"^(?:frame|wind|aero|surface|query)\s+(\w+)", text, re.M))
     subject = re.search(r"^frame\s+(\w+)", text, re.M).group(1)
@@ -294,7 +294,7 @@ def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_pat
         code, _, err = run_cli("build", str(path), "-o", str(tmp_path / world))
         assert code == 0, err[:3000]
         _, plan = pipeline.plan_world(str(path))
-        (tmp_path / world / "main.cpp").write_text(emit.render("driver.cpp.j2", plan=plan))
+        (tmp_path / world / "main.cpp").write_text(emit.emit_driver(plan))
         unit = tmp_path / world / "all.cpp"
         unit.write_text(f'#include "{world}.cpp"\n#include "main.cpp"\n')
         units.append(unit)

@@ -12,6 +12,7 @@ import pytest
 
 from compiler import emit, pipeline
 from compiler import plan as plan_module
+from compiler.spell import Speller
 from conftest import run_cli
 
 
@@ -56,9 +57,11 @@ def test_tiny_limits_split_every_body_and_section(example, tiny_limits):
     assert plan.step_body.parts and plan.constructor_body.parts and plan.check_body.parts
     assert plan.member_blocks
     # The parts hold every statement once, in order.
-    for body, statements in ((plan.step_body, None), (plan.check_body, [f"{c.call};" for c in plan.checks])):
-        lines = [line for part in body.parts for line in part.lines]
-        assert body.lines == tuple(f"{part.name}({'inputs' if body is plan.step_body else 'inputs, status'});" for part in body.parts)
+    spell = Speller(plan.namespace)
+    for body, statements in ((plan.step_body, None), (plan.check_body, [f"{spell.expr(c.call)};" for c in plan.checks])):
+        lines = [line for part in body.parts for line in spell.statements(part.statements)]
+        assert tuple(spell.statements(body.statements)) == tuple(f"{part.name}({'inputs' if body is plan.step_body else 'inputs, status'});"
+                                                                  for part in body.parts)
         if statements:
             assert lines == statements
     blocked = [m.name for b in plan.member_blocks for m in b.members]

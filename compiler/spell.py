@@ -1,0 +1,171 @@
+"""Emit, spelling: how each node of the plan's vocabulary (compiler/plan_ir.py) is written in C++.
+
+The one place that knows the runtime's C++ names: every function, type and word the plan uses has its
+entry here, and a node without one is a bug (KeyError), so the vocabulary cannot drift silently.
+Statements are spelled as lines without indentation; blocks (loops, ifs) indent their bodies.
+"""
+
+from __future__ import annotations
+
+from . import cpp, wind_models
+from . import plan_ir as ir
+
+# Runtime functions, by vocabulary name.
+_NAMESPACE_OF_FUNCTION = {
+    "worldc": ("add_vectors", "cartesian", "cartesian_from_cylindrical", "cartesian_from_spherical", "chain_twist",
+               "check_latitude", "check_unit_quaternion", "check_within", "compose_positions", "compose_rotations",
+               "cylindrical", "ecef_from_geodetic", "euler321", "geodetic", "ned_frame_at", "negate_vector", "normalized",
+               "quaternion", "relative_position", "relative_rotation", "relative_twist", "rotate", "rotate_back",
+               "rotation_ecef_from_ned", "rotation_from_euler321", "rotation_from_quaternion", "spherical",
+               "subtract_vectors", "to_vec3", "transform_point", "translate_point", "transport_rate_ned"),
+    "worldc::wind": ("cs25_design_gust_velocity", "eas_to_tas", "initial_circulation", "vortex_spacing", "wind_from"),
+}
+FUNCTIONS = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_FUNCTION.items() for name in names}
+FUNCTIONS.update({"aero_section": "worldc::aero::section", "aero_check_shape": "worldc::aero::check_shape"})
+
+# Runtime types, by vocabulary name ('wind' types come from the wind model's entry).
+_NAMESPACE_OF_TYPE = {
+    "worldc": ("AngularVelocity", "Cartesian", "Cylindrical", "Euler321", "Geodetic", "Mat3", "Orientation", "Point",
+               "PointOf", "Pose", "Position", "Quaternion", "RelativeWindAt", "Spherical", "Status", "Twist", "TwistOf",
+               "Vec3", "Velocity", "WindAt", "Wrench", "WrenchAt"),
+    "worldc::aero": ("LiftingLine", "Section", "Spanwise", "SurfaceSpec"),
+    "worldc::wind": ("DrydenIntensity",),
+}
+TYPES = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_TYPE.items() for name in names}
+TYPES.update({"double": "double", "size": "std::size_t"})
+
+# Named constants of the runtime: (family, word).
+WORDS = {("aero", "cosine"): "worldc::aero::cosine", ("aero", "uniform"): "worldc::aero::uniform",
+         ("aero", "fixed"): "worldc::aero::fixed_wake", ("aero", "aligned"): "worldc::aero::aligned_wake",
+         ("wind", "standard_gravity"): "worldc::wind::standard_gravity",
+         ("wind", "hallock_burnham"): "worldc::wind::hallock_burnham", ("wind", "lamb_oseen"): "worldc::wind::lamb_oseen"}
+
+_PRECEDENCE = {"*": 2, "+": 1, "-": 1}
+_SUFFIX = {"": "", "unsigned_long": "ul"}
+
+
+class Speller:
+    """Spells nodes for one world: qualified frame tags name its namespace."""
+
+    def __init__(self, namespace: str) -> None:
+        self.namespace = namespace
+
+    # --- types ---------------------------------------------------------------------------------------
+    def type(self, node) -> str:
+        if isinstance(node, ir.FrameTag):
+            return f"{self.namespace}::frame::{node.name}" if node.qualified else cpp.tag(node.name)
+        if isinstance(node, ir.SurfaceTag):
+            return f"surface::{node.name}"
+        if isinstance(node, int):
+            return str(node)
+        if node.name == "wind":
+            return wind_models.MODELS[node.args[0]].cpp_class
+        name = TYPES[node.name]
+        return f"{name}<{', '.join(self.type(a) for a in node.args)}>" if node.args else name
+
+    def declaration(self, variable: ir.Variable) -> str:
+        """`TYPE name;` (an array `T name[N];`), without the comment."""
+        if variable.type.name == "array":
+            element, size = variable.type.args
+            return f"{self.type(element)} {variable.name}[{size}];"
+        return f"{self.type(variable.type)} {variable.name};"
+
+    def parameter(self, param: ir.Param) -> str:
+        spelled = self.type(param.type)
+        return {"value": f"{spelled} {param.name}", "ref": f"{spelled}& {param.name}",
+                "const_ref": f"const {spelled}& {param.name}", "const_pointer": f"const {spelled}* {param.name}",
+                "pointer": f"{spelled}* {param.name}"}[param.form]
+
+    def parameters(self, params) -> str:
+        return ", ".join(self.parameter(p) for p in params)
+
+    # --- expressions ---------------------------------------------------------------------------------
+    def expr(self, node) -> str:
+        kind = type(node)
+        if kind is ir.Member or kind is ir.Local:
+            return node.name
+        if kind is ir.Input:
+            return "inputs." + ".".join(node.path)
+        if kind is ir.Number:
+            return cpp.double(node.value)
+        if kind is ir.Integer:
+            return f"{node.value}{_SUFFIX[node.suffix]}"
+        if kind is ir.Text:
+            return cpp.string(node.value)
+        if kind is ir.Word:
+            return WORDS[(node.family, node.word)]
+        if kind is ir.Zero:
+            return f"{self.type(node.type)}::{'Identity' if node.type == ir.MAT3 else 'Zero'}()"
+        if kind is ir.Transposed:
+            return f"{self.expr(node.of)}.transpose()"
+        if kind is ir.Call:
+            return f"{FUNCTIONS[node.function]}({self.list(node.args)})"
+        if kind is ir.Invoke:
+            return f"{node.name}({self.list(node.args)})"
+        if kind is ir.Method:
+            return f"{self.expr(node.obj)}.{node.name}({self.list(node.args)})"
+        if kind is ir.Field:
+            return f"{self.expr(node.obj)}.{node.name}"
+        if kind is ir.Element:
+            index = self.list(node.index)
+            return f"{self.expr(node.obj)}[{index}]" if node.subscript else f"{self.expr(node.obj)}({index})"
+        if kind is ir.Make:
+            return f"{self.type(node.type)}({self.list(node.args)})"
+        if kind is ir.Braced:
+            return "{" + self.list(node.items) + "}"
+        if kind is ir.AddressOf:
+            return f"&{self.expr(node.of)}"
+        if kind is ir.Binary:
+            return f"{self._operand(node.left, node.op)} {node.op} {self._operand(node.right, node.op)}"
+        raise TypeError(f"no spelling for {node!r}")
+
+    def _operand(self, node, op: str) -> str:
+        """Parenthesized only when it binds less tightly than `op` (R * R2 * v stays as written)."""
+        text = self.expr(node)
+        if isinstance(node, ir.Binary) and _PRECEDENCE[node.op] < _PRECEDENCE[op]:
+            return f"({text})"
+        return text
+
+    def list(self, nodes) -> str:
+        return ", ".join(self.expr(n) for n in nodes)
+
+    # --- statements ----------------------------------------------------------------------------------
+    def statement(self, node) -> list[str]:
+        """The lines of one statement, without indentation."""
+        kind = type(node)
+        if kind is ir.Loop:
+            return [f"for (std::size_t i = 0; i < {self.expr(node.count)}; ++i) {{", *self._indented(node.body), "}"]
+        if kind is ir.UnlessOk:
+            return [f"if (!{self.expr(node.status)}.is_ok()) {{", *self._indented(node.body), "}"]
+        if kind is ir.Comment:
+            return [f"// {node.text}"]
+        return [self._simple(node) + (f"  // {node.comment}" if getattr(node, "comment", "") else "")]
+
+    def _simple(self, node) -> str:
+        kind = type(node)
+        if kind is ir.Store:
+            call = node.call
+            return f"{FUNCTIONS[call.function]}({self.list((*call.args, node.target))});"
+        if kind is ir.Assign:
+            return f"{self.expr(node.target)} {node.op}= {self.expr(node.value)};"
+        if kind is ir.Do:
+            return f"{self.expr(node.value)};"
+        if kind is ir.Return:
+            return "return;" if node.value is None else f"return {self.expr(node.value)};"
+        if kind is ir.Declare:
+            spelled = self.type(node.type)
+            const = "const " if node.const else ""
+            if node.array:
+                return f"{const}{spelled} {node.name}[] = {self.expr(node.value)};"
+            if node.reference:
+                return f"const {spelled}& {node.name} = {self.expr(node.value)};"
+            if node.value is None:
+                return f"{spelled} {node.name};"
+            return f"{const}{spelled} {node.name} = {self.expr(node.value)};"
+        raise TypeError(f"no spelling for {node!r}")
+
+    def statements(self, nodes) -> list[str]:
+        return [line for node in nodes for line in self.statement(node)]
+
+    def _indented(self, nodes) -> list[str]:
+        return ["    " + line for line in self.statements(nodes)]
