@@ -1,9 +1,9 @@
 """Part of the plan stage: how each wind field of the model becomes runtime calls.
 
-For one `model.Wind`, decides the headers its code needs (from the model's entry in `wind_models`, per
-alternative set of parameters), its constructor argument, the `set` (and, for turbulence, `step`)
-statements with constants as numbers and inputs read from the per-step Inputs, the input fields and
-CSV columns, and the constant data of a gridded field.
+For one `model.Wind`: its parameters as expressions (constants as numbers, inputs read from the step's
+Inputs), bound by its model's entry in `wind_models` into a constructor argument and statements, which
+run once at construction or, for a field with inputs, each step; its input fields, CSV columns and the
+headers its code needs; and the constant data of a gridded field.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from . import model, units, wind_models
-from .plan_ir import VEC3, Braced, Call, Declare, Do, Input, Integer, Local, Make, Member, Method, Number, T, Variable, Word
+from .plan_ir import VEC3, Call, Input, Make, Member, Number, T, Variable
 
 
 @dataclass(frozen=True)
@@ -59,48 +59,8 @@ def bind(wind: model.Wind, member: str) -> WindBinding:
             fields.append(Variable(T("double"), parameter.name, f"{parameter.meaning} [{unit}]"))
             columns.append((f"{wind.name}.{parameter.name}", unit, parameter.meaning, parameter.domain))
 
-    initializer = None
-    data_name, data = "", ()
-    if wind.model == "steady":
-        velocity = value("velocity") if "velocity" in params else Call("wind_from", (value("speed"), value("from_azimuth")))
-        statements = [Do(Method(field, "set", (velocity,)))]
-    elif wind.model == "log_shear":
-        statements = [Do(Method(field, "set", (value("w20"), value("roughness"), value("to_azimuth"))))]
-    elif wind.model == "gust":
-        if "design_velocity" in params:
-            design = value("design_velocity")
-        else:
-            design = Call("eas_to_tas", (Call("cs25_design_gust_velocity", (value("reference_velocity"), value("alleviation"), value("gradient"))),
-                                         value("density")))
-        statements = [Do(Method(field, "set", (design, value("gradient"), value("start"), value("direction"))))]
-    elif wind.model == "dryden":
-        initializer = Integer(int(params["seed"].values[0]), "unsigned_long")
-        sigma, scale = Local(f"sigma_{wind.name}"), Local(f"scale_{wind.name}")
-        intensity = Braced(tuple(Method(v, c) for v in (sigma, scale) for c in "xyz"))
-        statements = [Declare(VEC3, sigma.name, value("sigma")), Declare(VEC3, scale.name, value("scale")),
-                      Declare(T("DrydenIntensity"), f"intensity_{wind.name}", intensity),
-                      Do(Method(field, "step", (value("time_step"), value("airspeed"), Local(f"intensity_{wind.name}"))))]
-        return WindBinding(wind.name, member, tuple(headers), wind.model, wind.frame, initializer, (), tuple(statements),
-                           tuple(fields), tuple(columns), "", ())
-    elif wind.model == "vortex_pair":
-        initializer = Word("wind", params["profile"].text)
-        span = value("span")
-        if "circulation" in params:
-            circulation = value("circulation")
-        else:
-            circulation = Call("initial_circulation", (value("mass"), Word("wind", "standard_gravity"), value("density"),
-                                                       value("airspeed"), span))
-        statements = [Do(Method(field, "set", (circulation, Call("vortex_spacing", (span,)), value("core_radius"))))]
-    elif wind.model == "bow_wave":
-        statements = [Do(Method(field, "set", (value("radius"), value("airspeed"))))]
-    else:
-        grid = wind.grid
-        data_name = f"grid_{wind.name}"
-        data = tuple(grid.values)
-        nx, ny, nz = grid.size
-        statements = [Do(Method(field, "set", (Local(data_name), Integer(nx), Integer(ny), Integer(nz),
-                                               Make(VEC3, tuple(Number(v) for v in grid.origin)),
-                                               Make(VEC3, tuple(Number(v) for v in grid.spacing)))))]
+    initializer, statements = spec.bind(wind, value, field)
+    data_name, data = (f"grid_{wind.name}", tuple(wind.grid.values)) if wind.grid is not None else ("", ())
     has_input = any(p.kind == "input" for p in params.values())
     construction, per_step = ((), statements) if has_input else (statements, ())
     return WindBinding(wind.name, member, tuple(headers), wind.model, wind.frame, initializer, tuple(construction), tuple(per_step),

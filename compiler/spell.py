@@ -18,7 +18,7 @@ _NAMESPACE_OF_FUNCTION = {
                "quaternion", "relative_position", "relative_rotation", "relative_twist", "rotate", "rotate_back",
                "rotation_ecef_from_ned", "rotation_from_euler321", "rotation_from_quaternion", "spherical",
                "subtract_vectors", "to_vec3", "transform_point", "translate_point", "transport_rate_ned"),
-    "worldc::wind": ("cs25_design_gust_velocity", "eas_to_tas", "initial_circulation", "vortex_spacing", "wind_from"),
+    "worldc::wind": tuple(f for m in wind_models.MODELS.values() for f in m.functions),
 }
 FUNCTIONS = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_FUNCTION.items() for name in names}
 FUNCTIONS.update({"aero_section": "worldc::aero::section", "aero_check_shape": "worldc::aero::check_shape"})
@@ -29,16 +29,15 @@ _NAMESPACE_OF_TYPE = {
                "PointOf", "Pose", "Position", "Quaternion", "RelativeWindAt", "Spherical", "Status", "Twist", "TwistOf",
                "Vec3", "Velocity", "WindAt", "Wrench", "WrenchAt"),
     "worldc::aero": ("LiftingLine", "Section", "Spanwise", "SurfaceSpec"),
-    "worldc::wind": ("DrydenIntensity",),
+    "worldc::wind": tuple(t for m in wind_models.MODELS.values() for t in m.types),
 }
 TYPES = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_TYPE.items() for name in names}
 TYPES.update({"double": "double", "size": "std::size_t"})
 
 # Named constants of the runtime: (family, word).
 WORDS = {("aero", "cosine"): "worldc::aero::cosine", ("aero", "uniform"): "worldc::aero::uniform",
-         ("aero", "fixed"): "worldc::aero::fixed_wake", ("aero", "aligned"): "worldc::aero::aligned_wake",
-         ("wind", "standard_gravity"): "worldc::wind::standard_gravity",
-         ("wind", "hallock_burnham"): "worldc::wind::hallock_burnham", ("wind", "lamb_oseen"): "worldc::wind::lamb_oseen"}
+         ("aero", "fixed"): "worldc::aero::fixed_wake", ("aero", "aligned"): "worldc::aero::aligned_wake"}
+WORDS.update({("wind", w): f"worldc::wind::{w}" for m in wind_models.MODELS.values() for w in m.words})
 
 _PRECEDENCE = {"*": 2, "+": 1, "-": 1}
 _SUFFIX = {"": "", "unsigned_long": "ul"}

@@ -1,0 +1,120 @@
+"""The house rules of the compiler's architecture (docs/ARCHITECTURE.md), checked on the code itself:
+the plan is data without C++ text, every plan node has one spelling, the generated lines fit in 100
+columns."""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+from compiler import emit, pipeline, plan_ir, spell
+
+ROOT = Path(__file__).resolve().parents[2]
+COMPILER = ROOT / "compiler"
+
+# What C++ text looks like, and the plan's words and prose do not: scopes, statements, blocks, calls
+# and template arguments glued to a name, references and pointers.
+CPP = re.compile(r"::|;|[{}]|->|\w\(|\w<\w|\w&|&\w|\w\*|\[\]")
+
+SHAPE_WORLD = """world shaped
+    earth E
+frame E : RootFrame
+    ellipsoid wgs84
+frame Body : E
+    position cartesian input
+    orientation quaternion_wxyz input
+    velocity input in Body
+    angular_velocity input in Body
+aero A : Body
+    density input
+surface S : A
+    section    (0, -5, 0) m  chord 1.2 m
+    section    (0,  5, 0) m  chord 1.2 m
+    lift_slope 5.7 per_rad
+    stations   8
+    shape      input
+wind W : E
+    model steady
+    velocity input
+query d = delta_wrench of A in Body
+query c = circulation of S
+query g = wrench of Body at cartesian input moved_to E in E
+query h = wind of Body at points in Body
+"""
+
+
+def _worlds(tmp_path: Path) -> list[Path]:
+    shaped = tmp_path / "shaped.world"
+    shaped.write_text(SHAPE_WORLD)
+    return sorted((ROOT / "examples").glob("*.world")) + [shaped]
+
+
+def _strings(node, path="plan"):
+    """Every string inside a plan, with where it is."""
+    stack = [(node, path)]
+    while stack:
+        item, where = stack.pop()
+        if isinstance(item, str):
+            yield item, where
+        elif isinstance(item, (tuple, list)):
+            stack.extend((v, f"{where}[{k}]") for k, v in enumerate(item))
+        elif isinstance(item, dict):
+            stack.extend((v, f"{where}[{k!r}]") for k, v in item.items())
+        elif hasattr(item, "__dataclass_fields__"):
+            stack.extend((getattr(item, f), f"{where}.{f}") for f in item.__dataclass_fields__)
+
+
+def test_the_plan_holds_no_cpp_text(tmp_path):
+    for world in _worlds(tmp_path):
+        result, plan = pipeline.plan_world(str(world), sources=2)
+        assert plan is not None, [d.message for d in result.sink.diagnostics]
+        found = [(where, text) for text, where in _strings(plan) if CPP.search(text)]
+        assert not found, f"{world.name}: C++ text in the plan: {found[:5]}"
+
+
+def test_the_pattern_finds_cpp_text():
+    # The check above can fail: each kind of C++ it looks for is found.
+    for text in ("worldc::Vec3", "a = b;", "{1, 2}", "p->x", "f(x)", "Point<frame", "const T& at", "T* p", "x[] ="):
+        assert CPP.search(text), text
+    for text in ("position of O_A relative to O_B, in B axes (constant)", "[-1e9, 1e9] m", "q.position.x", "kg/m^3"):
+        assert not CPP.search(text), text
+
+
+def test_the_plan_modules_write_no_cpp(tmp_path):
+    """No string literal of compiler/plan*.py (docstrings aside) is C++: spelling is the emitter's."""
+    for source in sorted(COMPILER.glob("plan*.py")):
+        tree = ast.parse(source.read_text())
+        docstrings = {id(n.body[0].value) for n in ast.walk(tree)
+                      if isinstance(n, (ast.Module, ast.ClassDef, ast.FunctionDef)) and n.body
+                      and isinstance(n.body[0], ast.Expr) and isinstance(n.body[0].value, ast.Constant)}
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docstrings:
+                assert "::" not in node.value and not node.value.rstrip().endswith(";"), f"{source.name}:{node.lineno}: {node.value!r}"
+
+
+def test_every_plan_node_has_a_spelling(tmp_path):
+    """Each function, type and word a plan uses is in spell's tables (a new one needs its entry)."""
+    for world in _worlds(tmp_path):
+        _, plan = pipeline.plan_world(str(world))
+        for node in plan_ir.walk(plan):
+            if isinstance(node, (plan_ir.Call, plan_ir.Store)):
+                name = node.function if isinstance(node, plan_ir.Call) else node.call.function
+                assert name in spell.FUNCTIONS, name
+            elif isinstance(node, plan_ir.Type) and node.name not in ("wind", "array"):
+                assert node.name in spell.TYPES, node.name
+            elif isinstance(node, plan_ir.Word):
+                assert (node.family, node.word) in spell.WORDS, node
+
+
+@pytest.mark.parametrize("sources", [1, 3])
+def test_no_generated_line_is_over_100_columns(tmp_path, sources):
+    for world in _worlds(tmp_path):
+        _, plan = pipeline.plan_world(str(world), sources)
+        files = emit.emit_world(plan)
+        files["main.cpp"] = emit.emit_driver(plan)
+        for name, text in files.items():
+            long = [(k, line) for k, line in enumerate(text.splitlines(), start=1) if len(line) > 100]
+            assert not long, f"{world.name}: {name}:{long[0][0]}: {len(long[0][1])} columns: {long[0][1][:120]}"
