@@ -57,8 +57,8 @@ def emit_driver(plan) -> str:
 
 
 def emit_graph(plan) -> str:
-    """The pose and twist trees in Graphviz's language."""
-    return render("graph.dot.j2", plan=printed.world(plan))
+    """The pose and twist trees in Graphviz's language (names and summaries: nothing to spell)."""
+    return render("graph.dot.j2", plan=plan)
 
 
 class OutputError(Exception):

@@ -301,6 +301,11 @@ class _Pose:
 _IDENTITY = _Pose(None, None)
 
 
+def _member_name(expr) -> str:
+    """The member an expression of a part reads (the part's own member, or the one it is the transpose of)."""
+    return expr.of.name if isinstance(expr, Transposed) else expr.name
+
+
 def _transposed(expr):
     return expr.of if isinstance(expr, Transposed) else Transposed(expr)
 
@@ -390,6 +395,7 @@ class _Planner:
         self.earth = world.earth_frame()
         self.motion_constants: dict[tuple[str, str], Member] = {}
         self.keys: dict[str, tuple] = {}  # member name: its place in its section (see _in_source_order)
+        self.reads: dict[str, list[str]] = {}  # a part's member name: the members of its inputs
         self.positions = {f.name: k for k, f in enumerate(self._tree_order())}
         self.query_positions = {q.name: k for k, q in enumerate(world.queries)}
 
@@ -416,7 +422,10 @@ class _Planner:
         readers: list[list[int]] = [[] for _ in members]
         waiting = [0] * len(members)
         for k, statement in enumerate(statements):
-            reads = {n.name for n in walk(statement) if isinstance(n, Member) and n.name in index and n.name != members[k].name}
+            own = members[k].name
+            known = self.reads.get(own)  # a part's inputs, else what its statement names
+            names = known if known is not None else (n.name for n in walk(statement) if isinstance(n, Member))
+            reads = {name for name in names if name in index and name != own}
             waiting[k] = len(reads)
             for name in reads:
                 readers[index[name]].append(k)
@@ -525,6 +534,7 @@ class _Planner:
             name = self._member(members, type_, f"{'R' if type_ == MAT3 else 'p'}_{frames[0]}_{frames[1]}",
                                 comment + comment_end, key)
             updates.append(statement(name))
+            self.reads[name.name] = [_member_name(part.expr) for part in inputs]
             return name
 
         part = _Part(frames, constant, make=make, inputs=tuple(inputs))

@@ -80,43 +80,39 @@ class Speller:
 
     # --- expressions ---------------------------------------------------------------------------------
     def expr(self, node) -> str:
-        kind = type(node)
-        if kind is ir.Member or kind is ir.Local:
-            return node.name
-        if kind is ir.Input:
-            return "inputs." + ".".join(node.path)
-        if kind is ir.Number:
-            return cpp.double(node.value)
-        if kind is ir.Integer:
-            return f"{node.value}{_SUFFIX[node.suffix]}"
-        if kind is ir.Text:
-            return cpp.string(node.value)
-        if kind is ir.Word:
-            return WORDS[(node.family, node.word)]
-        if kind is ir.Zero:
-            return f"{self.type(node.type)}::{'Identity' if node.type == ir.MAT3 else 'Zero'}()"
-        if kind is ir.Transposed:
-            return f"{self.expr(node.of)}.transpose()"
-        if kind is ir.Call:
-            return f"{FUNCTIONS[node.function]}({self.list(node.args)})"
-        if kind is ir.Invoke:
-            return f"{node.name}({self.list(node.args)})"
-        if kind is ir.Method:
-            return f"{self.expr(node.obj)}.{node.name}({self.list(node.args)})"
-        if kind is ir.Field:
-            return f"{self.expr(node.obj)}.{node.name}"
-        if kind is ir.Element:
-            index = self.list(node.index)
-            return f"{self.expr(node.obj)}[{index}]" if node.subscript else f"{self.expr(node.obj)}({index})"
-        if kind is ir.Make:
-            return f"{self.type(node.type)}({self.list(node.args)})"
-        if kind is ir.Braced:
-            return "{" + self.list(node.items) + "}"
-        if kind is ir.AddressOf:
-            return f"&{self.expr(node.of)}"
-        if kind is ir.Binary:
-            return f"{self._operand(node.left, node.op)} {node.op} {self._operand(node.right, node.op)}"
-        raise TypeError(f"no spelling for {node!r}")
+        return self._spellers[type(node)](self, node)
+
+    def _call(self, node) -> str:
+        return f"{FUNCTIONS[node.function]}({self.list(node.args)})"
+
+    def _element(self, node) -> str:
+        index = self.list(node.index)
+        return f"{self.expr(node.obj)}[{index}]" if node.subscript else f"{self.expr(node.obj)}({index})"
+
+    def _binary(self, node) -> str:
+        return f"{self._operand(node.left, node.op)} {node.op} {self._operand(node.right, node.op)}"
+
+    # One function per kind of node (a table: spelling 10,000 frames' statements is a hot loop).
+    _spellers = {
+        ir.Member: lambda self, n: n.name,
+        ir.Local: lambda self, n: n.name,
+        ir.Input: lambda self, n: "inputs." + ".".join(n.path),
+        ir.Number: lambda self, n: cpp.double(n.value),
+        ir.Integer: lambda self, n: f"{n.value}{_SUFFIX[n.suffix]}",
+        ir.Text: lambda self, n: cpp.string(n.value),
+        ir.Word: lambda self, n: WORDS[(n.family, n.word)],
+        ir.Zero: lambda self, n: f"{self.type(n.type)}::{'Identity' if n.type == ir.MAT3 else 'Zero'}()",
+        ir.Transposed: lambda self, n: f"{self.expr(n.of)}.transpose()",
+        ir.Call: _call,
+        ir.Invoke: lambda self, n: f"{n.name}({self.list(n.args)})",
+        ir.Method: lambda self, n: f"{self.expr(n.obj)}.{n.name}({self.list(n.args)})",
+        ir.Field: lambda self, n: f"{self.expr(n.obj)}.{n.name}",
+        ir.Element: _element,
+        ir.Make: lambda self, n: f"{self.type(n.type)}({self.list(n.args)})",
+        ir.Braced: lambda self, n: "{" + self.list(n.items) + "}",
+        ir.AddressOf: lambda self, n: f"&{self.expr(n.of)}",
+        ir.Binary: _binary,
+    }
 
     def _operand(self, node, op: str) -> str:
         """Parenthesized only when it binds less tightly than `op` (R * R2 * v stays as written)."""
