@@ -1,0 +1,63 @@
+/**
+ * \file worldc/csv_driver.hpp
+ * \brief The program behind `worldc run`: a CSV of inputs in, a CSV of
+ *   values out, one row per step.
+ *
+ * A generated driver describes its world by a CsvProgram (the names of its
+ * columns and a step function) and hands it to run_csv from main.  run_csv
+ * does the rest, the same for every world:
+ *
+ * - The input file: lines end in LF, CRLF or a lone CR; blank lines (only
+ *   spaces and tabs) are skipped; a UTF-8 byte-order mark at the start of
+ *   the file is dropped.  Fields are separated by commas, without quoting,
+ *   and stripped of spaces and tabs (and of a trailing CR).
+ * - The header names every column once, in any order: "t", then
+ *   CsvProgram::inputs.  Each value is a whole decimal number (strtod, but
+ *   no hexadecimal float); t must be finite.
+ * - The output: the header "t" and CsvProgram::outputs, then one line per
+ *   row of the input, t and the outputs, each printed as %.17g.  A row is
+ *   written only once its step succeeded.
+ * - Any mistake of the input stops the run: "SHOWN:LINE: error: MESSAGE" on
+ *   stderr, with the 1-based line of the file, and exit code 1.  A value
+ *   that the step refuses is reported as "'ELEMENT' FIELD WHAT[ DOMAIN]"
+ *   from its Status.
+ *
+ * This part of the runtime allocates (lines of any length); generated
+ * worlds never call it.
+ **********************************************************************/
+
+#ifndef WORLDC_CSV_DRIVER_HPP
+#define WORLDC_CSV_DRIVER_HPP
+
+namespace worldc {
+
+class Status;
+
+/**
+ * One row of the input: in[k] is the value of CsvProgram::inputs[k] (t is
+ * not passed: it only marks the row), and out[k] receives the value of
+ * CsvProgram::outputs[k].  A refused value is recorded in status, which
+ * the step leaves not ok; run_csv then reports it and stops.  context is
+ * CsvProgram::context.
+ */
+typedef void (*CsvStep)(void* context, const double* in, double* out, Status& status);
+
+/// What run_csv needs of a world.  The name lists end with a null pointer.
+struct CsvProgram {
+  const char* const* inputs;   ///< the input columns after "t", in the order of `in`
+  const char* const* outputs;  ///< the output columns after "t", in the order of `out`
+  CsvStep step;                ///< called once per row, after the checks of its fields
+  void* context;               ///< passed to step: the world and its inputs
+};
+
+/**
+ * The whole program, with main's arguments: PROGRAM IN.csv OUT.csv SHOWN,
+ * where SHOWN is the name of the input in messages.  Returns main's exit
+ * code: 0; 1 on a mistake of the input (a located message on stderr); 2
+ * on a wrong number of arguments; 3 when the output cannot be written.
+ */
+int run_csv(int argc, char** argv, const CsvProgram& program);
+
+}  // namespace worldc
+
+#endif  // WORLDC_CSV_DRIVER_HPP
