@@ -158,7 +158,9 @@ def test_names_near_the_boundary_compile_with_gcc_and_clang(tmp_path):
 # redeclared as different kind of entity", "reference to 'split' is ambiguous"): the world's namespace is
 # global, and the headers (and the driver of `worldc run`) declare those names there.
 
-GLOBAL_LISTED = ("sin", "FILE", "abs", "div_t", "size_t", "printf", "exit", "tm", "split", "Column", "fail")
+# The driver now declares only names ending in '_', which no world may take (its fixed part is the runtime's
+# worldc::run_csv): the names of the old driver (`split`, `Column`, `fail`) are free.
+GLOBAL_LISTED = ("sin", "FILE", "abs", "div_t", "size_t", "printf", "exit", "tm")
 
 
 def test_the_table_holds_every_global_name_of_the_real_headers():
@@ -170,7 +172,7 @@ def test_the_table_holds_every_global_name_of_the_real_headers():
     assert not missing, f"compiler/reserved_names.py misses {missing[:20]}: run /usr/bin/python3 compiler/make_reserved_names.py"
     for name in GLOBAL_LISTED:
         assert name in found, name
-    assert found["split"] == make_reserved_names.DRIVER
+    assert make_reserved_names.DRIVER not in found.values(), [n for n, w in found.items() if w == make_reserved_names.DRIVER]
 
 
 def test_every_global_name_is_refused_as_a_world_name(tmp_path):
@@ -191,8 +193,8 @@ def test_every_global_name_is_refused_as_a_world_name(tmp_path):
 def test_a_global_name_message_names_the_header(tmp_path):
     sin = _check(tmp_path, "sin", "world sin\n\nframe A : RootFrame\n")
     assert sin == [(1, 7, "E206", "'sin' cannot name a world: <bits/mathcalls.h>, which the generated code includes, declares it at global scope")]
-    split = _check(tmp_path, "split", "world split\n\nframe A : RootFrame\n")
-    assert split[0][3] == "'split' cannot name a world: the generated driver (templates/driver.cpp.j2) declares it at global scope"
+    (tmp_path / "split.world").write_text("world split\n\nframe A : RootFrame\n")
+    assert run_cli("check", str(tmp_path / "split.world"))[0] == 0  # the old driver's, now free
 
 
 def test_global_names_stay_usable_below_the_world(tmp_path):
@@ -207,7 +209,8 @@ def test_global_names_stay_usable_below_the_world(tmp_path):
 def _near_world_names() -> list[str]:
     from compiler.reserved_names import GLOBALS
     candidates = set()
-    for name in GLOBAL_LISTED + ("cos", "sqrt", "strtod", "fopen", "quoted", "invalid", "read_line", "ptrdiff_t", "time"):
+    for name in GLOBAL_LISTED + ("split", "Column", "fail", "cos", "sqrt", "strtod", "fopen", "quoted", "invalid", "read_line",
+                                 "ptrdiff_t", "time"):
         candidates |= {name.lower(), name.upper(), name.capitalize(), name + "1", "x" + name, "my_" + name}
     # Names that differ only in case (`Abs`, `ABS`) have guards of their own: all compile in one unit.
     return sorted(n for n in candidates if _accepted(n) and n not in GLOBALS)
