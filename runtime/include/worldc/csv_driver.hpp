@@ -10,7 +10,7 @@
  * - The input file: lines end in LF, CRLF or a lone CR; blank lines (only
  *   spaces and tabs) are skipped; a UTF-8 byte-order mark at the start of
  *   the file is dropped.  Fields are separated by commas, without quoting,
- *   and stripped of spaces and tabs (and of a trailing CR).
+ *   and stripped of spaces and tabs at both ends (and of CRs at the end).
  * - The header names every column once, in any order: "t", then
  *   CsvProgram::inputs.  Each value is a whole decimal number (strtod, but
  *   no hexadecimal float); t must be finite.
