@@ -113,9 +113,10 @@ query c = position of Drogue relative_to RootFrame in RootFrame
         "worldc::rotate(R_Ned_Body_, p_Body_Drogue_, p_Ned_Drogue_)",
         "worldc::subtract_vectors(p_Ned_Drogue_, p_Ned_Probe_, p_Probe_Drogue_)"]
     assert [body(q) for q in plan.queries][:2] == [
-        ("return worldc::Pose<frame::Drogue, frame::Probe, frame::Probe>(worldc::Position<frame::Drogue, frame::Probe, frame::Probe>("
+        ("// R_Ned_Body_: 'Drogue' has the axes of 'Body' and 'Probe' has the axes of 'Ned'",
+         "return worldc::Pose<frame::Drogue, frame::Probe, frame::Probe>(worldc::Position<frame::Drogue, frame::Probe, frame::Probe>("
          "p_Probe_Drogue_), worldc::Orientation<frame::Drogue, frame::Probe>(R_Ned_Body_));",),
-        ("return worldc::Orientation<frame::Body, frame::Probe>(R_Ned_Body_);",)]
+        ("// R_Ned_Body_: 'Probe' has the axes of 'Ned'", "return worldc::Orientation<frame::Body, frame::Probe>(R_Ned_Body_);")]
 
 
 def test_relative_rotations_between_the_same_axes_are_computed_once(tmp_path):
@@ -149,7 +150,7 @@ query q = pose of A relative_to B in B
     # to B is B's transposed, no member.
     assert [text(a) for a in plan.query_updates] == ["worldc::rotate_back(R_Top_B_, p_Top_A_, p_B_A_)"]
     assert plan.composite_updates == ()
-    assert "R_Top_B_.transpose()" in body(plan.queries[0])[0]
+    assert "R_Top_B_.transpose()" in body(plan.queries[0])[-1]
 
 
 def test_member_names_stay_unique_when_frame_names_collide(tmp_path):
