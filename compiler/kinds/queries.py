@@ -1,0 +1,88 @@
+"""Query kinds: `query NAME = KIND of ... [CLAUSE ...]`. One record per kind holds its subject, the
+clauses it takes and needs, why it refuses the others (E403), its usage (E402), its representations,
+what check requires of it, and the key the planner dispatches on. Read by resolve, check, the plan and
+the reference's tables (dsl/REFERENCE.md §5, §8.2; MOTION-AND-WIND.md; AERODYNAMICS.md)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+# Every clause, in the order messages list them; `at` and `from` take several words, the others one.
+CLAUSES = ("of", "at", "relative_to", "moved_to", "in", "as", "from")
+LIST_CLAUSES = ("at", "from")
+# The frame clauses, in the order they are resolved, and what their frame is called in messages.
+FRAME_ROLES = {"of": "subject", "relative_to": "reference", "moved_to": "target", "in": "expression frame"}
+SUBJECTS = ("frame", "aero element", "surface")
+PLANS = ("pose", "position", "orientation", "motion", "wrench", "wind", "aero")
+TWISTS = ("", "relative_to", "earth")
+
+
+@dataclass(frozen=True)
+class QueryKind:
+    name: str
+    subject: str  # what 'of' names: a frame, an aero element or a surface (E204, E407)
+    allowed: tuple[str, ...]  # the clauses it takes
+    required: tuple[str, ...]  # those it needs (E402)
+    refused: tuple[tuple[str, str], ...]  # each clause it does not take, with why ('' for no reason given), E403
+    usage: str  # its form, in E402's message
+    plan: str  # the planner's family of this kind (PLANS)
+    representations: tuple[str, ...] = ()  # its 'as' words, the first the default; () for one representation
+    twists: str = ""  # whose twists must be known (E406): '' none, 'relative_to' of..reference, 'earth' of..Earth frame (E323)
+    points: bool = False  # takes 'at points', a run-time array of points of its subject
+    winds: bool = False  # reads the wind fields: W501 in a world without any
+
+    def refusal(self, clause: str) -> str:
+        return dict(self.refused)[clause]
+
+
+def _refusals(kind: str, allowed: tuple[str, ...], in_why: str = "") -> tuple[tuple[str, str], ...]:
+    """Why each clause that `kind` does not take is refused: the texts that E403 prints."""
+    article = "an" if kind[0] in "aeiou" else "a"
+    why = {"in": in_why,
+           "at": "only position, velocity, twist and wrench queries take a point ('at')",
+           "relative_to": "a wrench is not relative to a frame: 'moved_to FRAME' names the point it is reduced at",
+           "moved_to": "only a wrench is moved to a frame's origin",
+           "as": f"{article} {kind} has one representation: x, y, z in the axes of 'in'"}
+    return tuple((clause, why.get(clause, "")) for clause in CLAUSES if clause not in allowed)
+
+
+_AXES_OF_NONE = "an orientation relates two frames' axes and is expressed in none"
+_PER_STRIP = "a spanwise distribution has one value per strip, in no axes"
+_ORIENTATIONS = ("quaternion_wxyz", "euler321", "matrix")
+
+
+def _kind(name, subject, allowed, required, usage, plan, in_why="", **rest) -> QueryKind:
+    return QueryKind(name, subject, allowed, required, _refusals(name, allowed, in_why), usage, plan, **rest)
+
+
+KINDS: dict[str, QueryKind] = {
+    k.name: k
+    for k in (
+        _kind("pose", "frame", ("of", "relative_to", "in", "as"), ("of", "relative_to", "in"),
+              "'pose of A relative_to B in C [as quaternion_wxyz|euler321|matrix]'", "pose", representations=_ORIENTATIONS),
+        _kind("position", "frame", ("of", "at", "relative_to", "in", "as"), ("of", "relative_to", "in"),
+              "'position of A [at COORDINATES] relative_to B in C [as cartesian|spherical|cylindrical|wgs84]'", "position",
+              representations=("cartesian", "spherical", "cylindrical", "wgs84")),
+        _kind("orientation", "frame", ("of", "relative_to", "as"), ("of", "relative_to"),
+              "'orientation of A relative_to B [as quaternion_wxyz|euler321|matrix]'", "orientation", _AXES_OF_NONE,
+              representations=_ORIENTATIONS),
+        _kind("velocity", "frame", ("of", "at", "relative_to", "in"), ("of", "relative_to", "in"),
+              "'velocity of A [at COORDINATES] relative_to B in C'", "motion", twists="relative_to"),
+        _kind("angular_velocity", "frame", ("of", "relative_to", "in"), ("of", "relative_to", "in"),
+              "'angular_velocity of A relative_to B in C'", "motion", twists="relative_to"),
+        _kind("twist", "frame", ("of", "at", "relative_to", "in"), ("of", "relative_to", "in"),
+              "'twist of A [at COORDINATES] relative_to B in C'", "motion", twists="relative_to"),
+        _kind("wrench", "frame", ("of", "at", "moved_to", "in"), ("of", "moved_to", "in"),
+              "'wrench of A [at COORDINATES] moved_to B in C'", "wrench"),
+        _kind("wind", "frame", ("of", "at", "in", "from"), ("of", "in"),
+              "'wind of A [at COORDINATES | at points] in C [from FIELD ...]'", "wind", points=True, winds=True),
+        _kind("relative_wind", "frame", ("of", "at", "in", "from"), ("of", "in"),
+              "'relative_wind of A [at COORDINATES | at points] in C [from FIELD ...]'", "wind", twists="earth", points=True,
+              winds=True),
+        _kind("aero_wrench", "aero element", ("of", "in"), ("of", "in"), "'aero_wrench of AERO in C'", "aero"),
+        _kind("delta_wrench", "aero element", ("of", "in"), ("of", "in"), "'delta_wrench of AERO in C'", "aero"),
+        _kind("mean_wind", "aero element", ("of", "in"), ("of", "in"), "'mean_wind of AERO in C'", "aero"),
+        _kind("circulation", "surface", ("of",), ("of",), "'circulation of SURFACE'", "aero", _PER_STRIP),
+        _kind("angle_of_attack", "surface", ("of",), ("of",), "'angle_of_attack of SURFACE'", "aero", _PER_STRIP),
+    )
+}
