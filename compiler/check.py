@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from . import check_aero, model
+from .kinds import coordinates, queries
 from .diagnostics import Note, Sink
 
 # A constant quaternion is normalized at compile time if its norm is this close to 1 (four printed
@@ -27,16 +28,17 @@ def check(world: model.Model, sink: Sink) -> None:
         _frame(world, frame, sink)
     for query in world.queries:
         _query(world, query, sink)
-        if query.kind in MOTION_QUERIES and chains:
+        kind = queries.KINDS[query.kind]
+        if kind.twists == "relative_to" and chains:
             _twists_known(world, f"query '{query.name}'", query.span, sink, query.of, query.relative_to)
-        if query.kind == "relative_wind":
+        if kind.twists == "earth":
             earth = world.earth_frame()
             if earth is None:
                 sink.error("E323", f"query '{query.name}' needs the Earth-fixed frame that winds are relative to: write 'earth FRAME' in the world block",
                            query.span, Note("without it, the single frame with 'ellipsoid wgs84' is the Earth frame; this world has none or several"))
             elif chains:
                 _twists_known(world, f"query '{query.name}'", query.span, sink, query.of, earth)
-        if query.kind in ("wind", "relative_wind") and not world.winds:
+        if kind.winds and not world.winds:
             sink.warning("W501", f"query '{query.name}' asks for the wind of a world without wind fields: it is always zero", query.span)
     for aero in world.aeros:
         check_aero.aero(world, aero, sink)
@@ -48,9 +50,6 @@ def check(world: model.Model, sink: Sink) -> None:
             _twists_known(world, f"aero element '{aero.name}'", aero.span, sink, aero.name, earth)
     for surface in world.surfaces:
         check_aero.surface(surface, sink)
-
-
-MOTION_QUERIES = ("velocity", "angular_velocity", "twist")
 
 
 def twist_chain(world: model.Model, frame: str) -> list[str]:
@@ -137,8 +136,8 @@ def _cycle_text(ordered: list[str]) -> str:
 def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
     parent = world.frame(frame.pose_parent)
     position = frame.position
-    if position is not None and position.kind == "wgs84" and (parent is None or parent.ellipsoid is None):
-        sink.error("E304", f"'position wgs84' of '{frame.name}' needs a pose parent with 'ellipsoid wgs84' (an Earth-centred, Earth-fixed frame); '{frame.pose_parent}' is not one",
+    if position is not None and coordinates.KINDS[position.kind].geodetic and (parent is None or parent.ellipsoid is None):
+        sink.error("E304", f"'position {position.kind}' of '{frame.name}' needs a pose parent with 'ellipsoid wgs84' (an Earth-centred, Earth-fixed frame); '{frame.pose_parent}' is not one",
                    position.span, Note(f"declare 'ellipsoid wgs84' in '{frame.pose_parent}', or give the position in another coordinate kind",
                                        parent.span if parent else None))
     orientation = frame.orientation
@@ -146,11 +145,12 @@ def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
         sink.error("E303", f"'orientation ned' of '{frame.name}' needs 'position wgs84': north, east and down are defined at a WGS-84 position relative to an Earth-centred, Earth-fixed parent",
                    orientation.span)
     if position is not None and position.values is not None:
-        values = position.values
-        if position.kind == "wgs84" and abs(values[0]) > math.pi / 2:
-            sink.error("E310", f"latitude {math.degrees(values[0]):.10g} deg of '{frame.name}' is outside [-90, 90] deg", position.span)
-        if position.kind in ("spherical", "cylindrical") and values[0] < 0:
-            sink.error("E310", f"the {'range' if position.kind == 'spherical' else 'radius'} of '{frame.name}' is negative", position.span)
+        latitude = _latitude(position)
+        if latitude is not None and abs(latitude) > math.pi / 2:
+            sink.error("E310", f"latitude {math.degrees(latitude):.10g} deg of '{frame.name}' is outside [-90, 90] deg", position.span)
+        negative = _negative(position)
+        if negative:
+            sink.error("E310", f"the {negative} of '{frame.name}' is negative", position.span)
     angular = frame.angular_velocity
     if angular is not None and angular.kind == "transport_rate":
         ned = (position is not None and position.kind == "wgs84" and orientation is not None and orientation.kind == "ned")
@@ -168,19 +168,41 @@ def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
 
 
 def _query(world: model.Model, query: model.Query, sink: Sink) -> None:
-    if query.representation == "wgs84":
+    geodetic = coordinates.KINDS.get(query.representation)
+    if geodetic is not None and geodetic.geodetic:
         reference = world.frame(query.relative_to)
         if reference is None or reference.ellipsoid is None:
-            sink.error("E404", f"'as wgs84' needs a reference frame with 'ellipsoid wgs84'; '{query.relative_to}' is not one",
+            sink.error("E404", f"'as {geodetic.name}' needs a reference frame with 'ellipsoid wgs84'; '{query.relative_to}' is not one",
                        query.representation_span or query.span)
         elif query.in_frame != query.relative_to:
-            sink.error("E404", f"'as wgs84' gives latitude, longitude and height relative to '{query.relative_to}': write 'in {query.relative_to}'",
+            sink.error("E404", f"'as {geodetic.name}' gives latitude, longitude and height relative to '{query.relative_to}': write 'in {query.relative_to}'",
                        query.in_span or query.span)
-    if query.at is not None and query.at.kind == "wgs84":
+    if query.at is not None and coordinates.KINDS[query.at.kind].geodetic:
         subject = world.frame(query.of)
         if subject is None or subject.ellipsoid is None:
-            sink.error("E404", f"a point 'at wgs84' needs a frame with 'ellipsoid wgs84' after 'of'; '{query.of}' is not one", query.at.span)
-    if query.at is not None and query.at.values is not None and query.at.kind == "wgs84" and abs(query.at.values[0]) > math.pi / 2:
-        sink.error("E310", "latitude outside [-90, 90] deg", query.at.span)
-    if query.at is not None and query.at.values is not None and query.at.kind in ("spherical", "cylindrical") and query.at.values[0] < 0:
-        sink.error("E310", f"the {'range' if query.at.kind == 'spherical' else 'radius'} of the point of query '{query.name}' is negative", query.at.span)
+            sink.error("E404", f"a point 'at {query.at.kind}' needs a frame with 'ellipsoid wgs84' after 'of'; '{query.of}' is not one", query.at.span)
+    if query.at is not None and query.at.values is not None:
+        latitude = _latitude(query.at)
+        if latitude is not None and abs(latitude) > math.pi / 2:
+            sink.error("E310", "latitude outside [-90, 90] deg", query.at.span)
+        negative = _negative(query.at)
+        if negative:
+            sink.error("E310", f"the {negative} of the point of query '{query.name}' is negative", query.at.span)
+
+
+def _latitude(position: model.Coordinates) -> float | None:
+    """The latitude of constant coordinates that have one (its range is checked here, not only at run time)."""
+    for component, value in zip(coordinates.KINDS[position.kind].components, position.values):
+        if component.domain == "latitude":
+            return value
+    return None
+
+
+def _negative(position: model.Coordinates) -> str:
+    """The component of constant coordinates that must not be negative and is, else ''."""
+    kind = coordinates.KINDS[position.kind]
+    if kind.nonnegative:
+        value = dict(zip((c.name for c in kind.components), position.values))[kind.nonnegative]
+        if value < 0:
+            return kind.nonnegative
+    return ""

@@ -18,6 +18,7 @@ import math
 from dataclasses import dataclass
 
 from . import cpp
+from .kinds import coordinates
 
 
 @dataclass(frozen=True)
@@ -94,7 +95,5 @@ def check(domain: str, expr: str, element: str, field: str) -> str:
 
 
 def of_coordinate(component: str, unit_kind: str) -> str:
-    """The domain of one coordinate of a position (model.COORDINATES)."""
-    if component in ("latitude", "height"):
-        return component
-    return {"length": "length", "angle": "angle"}[unit_kind]
+    """The domain of one coordinate of a position: its entry in the coordinate registry."""
+    return coordinates.domain(component, unit_kind)

@@ -9,23 +9,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .diagnostics import Span
+from .kinds import coordinates, orientations
 
 ROOT = "RootFrame"
 
-# Components of each coordinate kind, with the unit kind of each component.
-COORDINATES: dict[str, tuple[tuple[str, str], ...]] = {
-    "cartesian": (("x", "length"), ("y", "length"), ("z", "length")),
-    "spherical": (("range", "length"), ("azimuth", "angle"), ("elevation", "angle")),
-    "cylindrical": (("radius", "length"), ("azimuth", "angle"), ("z", "length")),
-    "wgs84": (("latitude", "angle"), ("longitude", "angle"), ("height", "length")),
-}
-
-# Orientation kinds that take values (constants or inputs); 'identity' and 'ned' take none.
-ORIENTATIONS: dict[str, tuple[tuple[str, str], ...]] = {
-    "euler321": (("yaw", "angle"), ("pitch", "angle"), ("roll", "angle")),
-    "quaternion_wxyz": (("w", "dimensionless"), ("x", "dimensionless"), ("y", "dimensionless"), ("z", "dimensionless")),
-}
-ORIENTATION_WORDS = ("identity", "ned") + tuple(ORIENTATIONS)
+# Views of the registries (compiler/kinds) for the code that reads them by kind: the components of
+# each coordinate kind and of each orientation kind that takes values, with the unit kind of each.
+COORDINATES: dict[str, tuple[tuple[str, str], ...]] = {name: kind.pairs for name, kind in coordinates.KINDS.items()}
+ORIENTATIONS: dict[str, tuple[tuple[str, str], ...]] = {name: kind.pairs for name, kind in orientations.VALUED.items()}
+ORIENTATION_WORDS = orientations.WORDS
 
 ELLIPSOIDS = ("wgs84",)
 
@@ -53,7 +45,7 @@ class Orientation:
 
     @property
     def is_input(self) -> bool:
-        return self.kind in ORIENTATIONS and self.values is None
+        return self.kind in orientations.VALUED and self.values is None
 
 
 @dataclass(frozen=True)

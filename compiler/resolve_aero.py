@@ -1,7 +1,8 @@
 """Stage 2, resolve, for aerodynamics: `aero NAME : FRAME` elements and their `surface NAME : AERO`
 lifting surfaces, from the syntax tree to `model.Aero`, `model.Frame` and `model.Surface` in SI units.
 
-Called by `resolve._Resolver`, whose helpers (values with units, single words, frame names) it uses.
+Called through the declaration registry (kinds/declarations.py) with a `resolve_context.Context`, whose
+readers (values with units, scalars, single words, frame names, property lines) it uses.
 Reports E2xx vocabulary errors, E311 value shapes, E340 structure and E342 section files; the
 geometric rules that need whole surfaces (E341) are in `check`.
 """
@@ -11,11 +12,11 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from . import model, sections, syntax
+from . import model, resolve_frames, sections, syntax
 from .diagnostics import Note, suggest
+from .kinds import coordinates
+from .resolve_context import Context
 
-AERO_PROPERTIES = ("position", "orientation", "density", "wake")
-SURFACE_PROPERTIES = ("section", "geometry", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing", "shape")
 WAKES = ("fixed", "aligned")
 SPACINGS = ("cosine", "uniform")
 REFERENCES = ("quarter_chord", "leading_edge")
@@ -24,16 +25,15 @@ REFERENCES = ("quarter_chord", "leading_edge")
 DEFAULT_LIFT_SLOPE = 2.0 * math.pi
 DEFAULT_STATIONS = 40
 MAX_STATIONS = 1000
-_REPEATED = ("section",)
 
 
-def aero(resolver, decl: syntax.Declaration, index: int, frames) -> tuple[model.Frame, model.Aero] | None:
+def aero(ctx: Context, entry, decl: syntax.Declaration, index: int) -> tuple[model.Frame, model.Aero] | None:
     """An aero element: the frame it is (constant position and orientation in its parent) and its air."""
-    sink = resolver.sink
+    sink = ctx.sink
     name = decl.name.text
-    props, ok = _properties(resolver, decl, AERO_PROPERTIES, f"aero element '{name}'")
+    props, ok = ctx.properties(decl, entry.properties, f"aero element '{name}'", entry.listing, repeated=entry.repeated)
     as_frame = dataclasses.replace(decl, properties=tuple(p for p in decl.properties if p.name.text in ("position", "orientation")))
-    frame = resolver._frame(as_frame, index, frames)
+    frame = resolve_frames.frame(ctx, entry, as_frame, index)
     ok = ok and frame is not None
     for key in ("position", "orientation"):
         prop = props.get(key)
@@ -48,11 +48,11 @@ def aero(resolver, decl: syntax.Declaration, index: int, frames) -> tuple[model.
         sink.error("E340", f"aero element '{name}' needs 'density VALUE kg/m^3' or 'density input'", decl.name.span)
         ok = False
     else:
-        density = _density(resolver, density_prop)
+        density = _density(ctx, density_prop)
         ok = ok and density is not None
     wake = "fixed"
     if "wake" in props:
-        word = _choice(resolver, props["wake"], WAKES, "'wake' is fixed (trailing vortices along -x of the element) or aligned (along the mean flow)")
+        word = _choice(ctx, props["wake"], WAKES, "'wake' is fixed (trailing vortices along -x of the element) or aligned (along the mean flow)")
         ok = ok and word is not None
         wake = word.text if word else wake
     if not ok:
@@ -60,10 +60,12 @@ def aero(resolver, decl: syntax.Declaration, index: int, frames) -> tuple[model.
     return frame, model.Aero(name, decl.name.span, density, wake, index)
 
 
-def surface(resolver, decl: syntax.Declaration, index: int, aeros: dict[str, syntax.Declaration], attachments) -> model.Surface | None:
-    sink = resolver.sink
+def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Surface | None:
+    """A lifting surface: its sections, section properties and strips."""
+    sink = ctx.sink
     name = decl.name.text
-    props, ok = _properties(resolver, decl, SURFACE_PROPERTIES, f"surface '{name}'")
+    aeros = ctx.aeros
+    props, ok = ctx.properties(decl, entry.properties, f"surface '{name}'", entry.listing, repeated=entry.repeated)
     parent = decl.parent
     if parent is not None and parent.text not in aeros:
         hint = suggest(parent.text, list(aeros))
@@ -74,27 +76,27 @@ def surface(resolver, decl: syntax.Declaration, index: int, aeros: dict[str, syn
         return None
     reference = "quarter_chord"
     if "reference" in props:
-        word = _choice(resolver, props["reference"], REFERENCES, "'reference' is quarter_chord or leading_edge: the line the section points lie on")
+        word = _choice(ctx, props["reference"], REFERENCES, "'reference' is quarter_chord or leading_edge: the line the section points lie on")
         if word is None:
             return None
         reference = word.text
-    found = _sections(resolver, decl, props, attachments)
+    found = _sections(ctx, decl, props, ctx.attachments)
     lift_slope = DEFAULT_LIFT_SLOPE
     if "lift_slope" in props:
-        lift_slope = _scalar(resolver, props["lift_slope"], "lift_slope", "section lift slope (per_rad or per_deg)")
+        lift_slope = ctx.scalar(props["lift_slope"], "lift_slope", "section lift slope (per_rad or per_deg)")
     zero_lift = 0.0
     if "zero_lift_angle" in props:
-        zero_lift = _scalar(resolver, props["zero_lift_angle"], "angle", "zero-lift angle of the sections")
+        zero_lift = ctx.scalar(props["zero_lift_angle"], "angle", "zero-lift angle of the sections")
     stations, stations_span = DEFAULT_STATIONS, None
     if "stations" in props:
-        stations, stations_span = _stations(resolver, props["stations"])
+        stations, stations_span = _stations(ctx, props["stations"])
     spacing = "cosine"
     if "spacing" in props:
-        word = _choice(resolver, props["spacing"], SPACINGS, "'spacing' is cosine (clustered toward the tips) or uniform")
+        word = _choice(ctx, props["spacing"], SPACINGS, "'spacing' is cosine (clustered toward the tips) or uniform")
         spacing = word.text if word else None
     shape_input = False
     if "shape" in props:
-        word = _choice(resolver, props["shape"], ("input",), "'shape input' makes the sections per-step inputs (deforming geometry); the declared sections are their default")
+        word = _choice(ctx, props["shape"], ("input",), "'shape input' makes the sections per-step inputs (deforming geometry); the declared sections are their default")
         shape_input = word is not None
         ok = ok and word is not None
     if not ok or found is None or lift_slope is None or zero_lift is None or stations is None or spacing is None:
@@ -110,83 +112,42 @@ def surface(resolver, decl: syntax.Declaration, index: int, aeros: dict[str, syn
                          stations, stations_span, spacing, index, geometry, shape_input)
 
 
-def _properties(resolver, decl: syntax.Declaration, allowed, what: str) -> tuple[dict, bool]:
-    """The known properties by name (a repeated one, e.g. 'section', as a list), and whether there was no
-    unknown or duplicated one (E207, E208)."""
-    sink = resolver.sink
-    props: dict = {}
-    ok = True
-    for prop in decl.properties:
-        key = prop.name.text
-        if key not in allowed:
-            hint = suggest(key, list(allowed))
-            notes = [Note(f"did you mean '{hint}'?")] if hint else [Note(f"the properties of {what.split(' ')[0]} are " + ", ".join(allowed))]
-            sink.error("E207", f"unknown property '{key}' of {what}", prop.name.span, *notes)
-            ok = False
-        elif key in _REPEATED:
-            props.setdefault(key, []).append(prop)
-        elif key in props:
-            sink.error("E208", f"'{key}' is given twice for {what}", prop.name.span, Note("first given here", props[key].name.span, where="at"))
-            ok = False
-        else:
-            props[key] = prop
-    return props, ok
-
-
-def _choice(resolver, prop: syntax.Property, words, usage: str) -> syntax.Word | None:
-    word = resolver._single_word(prop, usage)
+def _choice(ctx: Context, prop: syntax.Property, words, usage: str) -> syntax.Word | None:
+    word = ctx.single_word(prop, usage)
     if word is not None and word.text not in words:
         hint = suggest(word.text, list(words))
-        resolver.sink.error("E311", usage, word.span, *([Note(f"did you mean '{hint}'?")] if hint else []))
+        ctx.sink.error("E311", usage, word.span, *([Note(f"did you mean '{hint}'?")] if hint else []))
         return None
     return word
 
 
-def _density(resolver, prop: syntax.Property) -> model.WindParameter | None:
+def _density(ctx: Context, prop: syntax.Property) -> model.WindParameter | None:
     args = prop.args
     if len(args) == 1 and isinstance(args[0], syntax.Word) and args[0].text == "input":
         return model.WindParameter("density", "input", None, None, prop.name.span, args[0].span)
-    value = _scalar(resolver, prop, "density", "air density, or 'input'")
+    value = ctx.scalar(prop, "density", "air density, or 'input'")
     if value is None:
         return None
     if value <= 0:
-        resolver.sink.error("E310", "'density' must be positive", args[0].span)
+        ctx.sink.error("E310", "'density' must be positive", args[0].span)
         return None
     return model.WindParameter("density", "constant", (value,), None, prop.name.span, args[0].span)
 
 
-def _scalar(resolver, prop: syntax.Property, kind: str, meaning: str) -> float | None:
-    """NUMBER UNIT of one unit kind, in SI."""
-    args = prop.args
-    key = prop.name.text
-    if not args or not isinstance(args[0], syntax.Number) or len(args) > 2 or (len(args) == 2 and not isinstance(args[1], syntax.Word)):
-        resolver.sink.error("E311", f"'{key}' is a number with its unit: {meaning}", args[0].span if args else prop.name.span)
-        return None
-    unit = args[1] if len(args) == 2 else None
-    factor = resolver._factor(unit, kind, key, syntax.Element(args[0], unit, args[0].span))
-    if factor is None:
-        return None
-    value = args[0].value * factor
-    if not math.isfinite(value):
-        resolver.sink.error("E310", f"'{args[0].text}' is too large for a double", args[0].span)
-        return None
-    return value
-
-
-def _stations(resolver, prop: syntax.Property) -> tuple[int | None, syntax.Span | None]:
+def _stations(ctx: Context, prop: syntax.Property) -> tuple[int | None, syntax.Span | None]:
     args = prop.args
     if len(args) != 1 or not isinstance(args[0], syntax.Number) or not args[0].value.is_integer():
-        resolver.sink.error("E311", "'stations' is a whole number: the strips of the surface", args[0].span if args else prop.name.span)
+        ctx.sink.error("E311", "'stations' is a whole number: the strips of the surface", args[0].span if args else prop.name.span)
         return None, None
     count = args[0].value  # compared before int(): 1e308 would print as a 309-digit whole number
     if not 2 <= count <= MAX_STATIONS:
-        resolver.sink.error("E341", f"{count:.15g} station{'' if count == 1 else 's'}: a surface has from 2 to {MAX_STATIONS} strips", args[0].span)
+        ctx.sink.error("E341", f"{count:.15g} station{'' if count == 1 else 's'}: a surface has from 2 to {MAX_STATIONS} strips", args[0].span)
         return None, None
     return int(count), args[0].span
 
 
-def _sections(resolver, decl: syntax.Declaration, props, attachments) -> list[model.Section] | None:
-    sink = resolver.sink
+def _sections(ctx: Context, decl: syntax.Declaration, props, attachments) -> list[model.Section] | None:
+    sink = ctx.sink
     inline = props.get("section", [])
     geometry = props.get("geometry")
     if inline and geometry is not None:
@@ -212,7 +173,7 @@ def _sections(resolver, decl: syntax.Declaration, props, attachments) -> list[mo
     else:
         found = []
         for prop in inline:
-            section = _section(resolver, prop)
+            section = _section(ctx, prop)
             if section is None:
                 return None
             found.append(section)
@@ -224,23 +185,23 @@ def _sections(resolver, decl: syntax.Declaration, props, attachments) -> list[mo
     return found
 
 
-def _section(resolver, prop: syntax.Property) -> model.Section | None:
+def _section(ctx: Context, prop: syntax.Property) -> model.Section | None:
     """`section (x, y, z) UNIT chord NUMBER UNIT [twist NUMBER UNIT]`."""
     usage = "'section' is '(x, y, z) m chord C m', optionally followed by 'twist T deg'"
     args = list(prop.args)
     split = next((i for i, a in enumerate(args) if isinstance(a, syntax.Word) and a.text == "chord"), None)
     if split is None:
-        resolver.sink.error("E311", usage, prop.name.span)
+        ctx.sink.error("E311", usage, prop.name.span)
         return None
-    point = resolver._values(args[:split], prop.name, model.COORDINATES["cartesian"], "section point", allow_input=False)
+    point = ctx.values(args[:split], prop.name, coordinates.KINDS["cartesian"].pairs, "section point", allow_input=False)
     rest = args[split:]
     twist_at = next((i for i, a in enumerate(rest) if isinstance(a, syntax.Word) and a.text == "twist"), len(rest))
-    chord = _scalar(resolver, syntax.Property(rest[0], tuple(rest[1:twist_at]), prop.span), "length", "the chord of the section")
+    chord = ctx.scalar(syntax.Property(rest[0], tuple(rest[1:twist_at]), prop.span), "length", "the chord of the section")
     twist = 0.0
     if twist_at < len(rest):
-        twist = _scalar(resolver, syntax.Property(rest[twist_at], tuple(rest[twist_at + 1:]), prop.span), "angle", "leading edge up, e.g. 'twist -2 deg'")
+        twist = ctx.scalar(syntax.Property(rest[twist_at], tuple(rest[twist_at + 1:]), prop.span), "angle", "leading edge up, e.g. 'twist -2 deg'")
     if point is False or point is None or chord is None or twist is None:
         if point is None:
-            resolver.sink.error("E311", usage, prop.name.span)
+            ctx.sink.error("E311", usage, prop.name.span)
         return None
     return model.Section(point, chord, twist, prop.span, "")

@@ -4,8 +4,8 @@ aero option. Each must build and compile alone, so that generated files include 
 (issue 11, defect 5: a `vortex_pair` given by mass, airspeed and density used
 `worldc::wind::standard_gravity` without including its header).
 
-The lists come from the compiler's own tables (`wind_models.MODELS`, `resolve.QUERY_KINDS`,
-`resolve.REPRESENTATIONS`, `resolve_aero`'s properties and choices), so a new kind is covered, or fails
+The lists come from the compiler's own tables (`wind_models.MODELS`, the query registry
+`kinds.queries`, the declaration registry's aero and surface properties, `resolve_aero`'s choices), so a new kind is covered, or fails
 here, without editing this file. The worlds are compiled in batches (one g++ -fsyntax-only per batch,
 two at a time), and one of them fully, with a driver calling its queries.
 """
@@ -19,7 +19,8 @@ from pathlib import Path
 import pytest
 
 from conftest import CXX98, ROOT, run_cli
-from compiler import domains, resolve, resolve_aero, wind_models
+from compiler import domains, resolve_aero, wind_models
+from compiler.kinds import declarations, queries
 from compiler.units import UNITS
 
 GRID = ROOT / "examples" / "airfield_wind.grid"
@@ -121,16 +122,16 @@ def _wind_variants():
 
 
 def _query_variants():
-    for kind in resolve.QUERY_KINDS:
+    for kind, spec in queries.KINDS.items():
         base = QUERY[kind]
         yield f"query-{kind}", base
-        for clause in resolve.ALLOWED_CLAUSES[kind]:
+        for clause in spec.allowed:
             if clause == "as":
-                for representation in resolve.REPRESENTATIONS[kind]:
+                for representation in spec.representations:
                     yield f"query-{kind}-as-{representation}", f"{base} as {representation}"
-            elif clause in CLAUSE and clause not in resolve.REQUIRED_CLAUSES[kind]:
+            elif clause in CLAUSE and clause not in spec.required:
                 for k, value in enumerate(CLAUSE[clause]):
-                    if clause == "at" and value == "at points" and kind != "wind" and kind != "relative_wind":
+                    if clause == "at" and value == "at points" and not spec.points:
                         continue  # only the winds are asked at many points
                     words = base.split(" ")
                     at = words.index("of") + 3  # after 'of FRAME'
@@ -161,12 +162,12 @@ def test_every_registry_entry_has_a_minimal_world():
         for index, group in enumerate(spec.groups):
             assert f"wind-{spec.name}-{index}-constant" in ids
             assert all(f"wind-{spec.name}-{index}-{p}" in ids for p in group if spec.parameter(p).input)
-    assert set(QUERY) == set(resolve.QUERY_KINDS)
-    for kind in resolve.QUERY_KINDS:
-        assert all(f"query-{kind}-as-{r}" in ids for r in resolve.REPRESENTATIONS.get(kind, ()) if "as" in resolve.ALLOWED_CLAUSES[kind])
-        for clause in set(resolve.ALLOWED_CLAUSES[kind]) - set(resolve.REQUIRED_CLAUSES[kind]) - {"as"}:
+    assert set(QUERY) == set(queries.KINDS)
+    for kind, spec in queries.KINDS.items():
+        assert all(f"query-{kind}-as-{r}" in ids for r in spec.representations if "as" in spec.allowed)
+        for clause in set(spec.allowed) - set(spec.required) - {"as"}:
             assert clause in CLAUSE, f"no minimal world for the '{clause}' clause of '{kind}' queries"
-    assert set(AERO_OPTIONS) == set(resolve_aero.AERO_PROPERTIES) | set(resolve_aero.SURFACE_PROPERTIES)
+    assert set(AERO_OPTIONS) == set(declarations.KINDS["aero"].properties) | set(declarations.KINDS["surface"].properties)
 
 
 @pytest.fixture(scope="module")

@@ -23,6 +23,7 @@ sys.path.insert(0, str(ROOT / "compiler"))
 import make_reserved_names  # noqa: E402
 
 from compiler import resolve  # noqa: E402
+from compiler.kinds import queries  # noqa: E402
 from compiler.reserved_names import MACROS  # noqa: E402
 
 LISTED = ("EDOM", "M_PI", "NAN", "CHAR_BIT", "INT_MAX", "offsetof", "WORLDC_STATUS_HPP", "linux")
@@ -122,7 +123,7 @@ def _near_names() -> list[str]:
 def _accepted(name: str) -> bool:
     if not resolve.IDENTIFIER.match(name) or "__" in name or name.endswith("_") or name.endswith("_type"):
         return False
-    if name in MACROS or name in resolve.GENERATED_NAMES or name in resolve.QUERY_CLAUSES or name == "RootFrame":
+    if name in MACROS or name in resolve.GENERATED_NAMES or name in queries.CLAUSES or name == "RootFrame":
         return False
     from compiler.cpp import RESERVED_WORDS
     return name not in RESERVED_WORDS

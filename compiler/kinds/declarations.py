@@ -1,0 +1,60 @@
+"""Declaration kinds: the words that start a declaration (`world`, `frame`, `wind`, `aero`, `surface`,
+`query`). One record per kind holds its form, what its name is called in messages, the properties its
+body takes and the function that resolves it. Read by resolve (E201, E209, E207, the names) and the
+reference's tables (dsl/REFERENCE.md §1.2, §8.2)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from .. import resolve_aero, resolve_frames, resolve_query, resolve_wind
+
+
+@dataclass(frozen=True)
+class DeclarationKind:
+    keyword: str
+    form: str  # its first line, for E201's note: 'frame NAME : PARENT'
+    called: str  # what its name is called in messages ("wind field"); also the key of its derived C++ names
+    parent: bool  # 'NAME : PARENT' (E209 without one, or with one when False)
+    body: bool  # takes indented property lines
+    definition: bool  # 'NAME = ...'
+    properties: tuple[str, ...] | None  # the property names of its body; None: checked by the resolver (a wind's model)
+    listing: str  # E207's note when no known property is close to an unknown one
+    resolver: Callable  # resolver(context, kind, declaration, index) -> the model's record, or None after an error
+    shares_names: bool = True  # its name is one of the file's names (E202); the world's is not
+    repeated: tuple[str, ...] = ()  # properties that may be given more than once
+
+
+def _listing(what: str, properties: tuple[str, ...]) -> str:
+    return f"{what} " + ", ".join(properties)
+
+
+_FRAME = ("position", "orientation", "twist_parent", "ellipsoid", "velocity", "angular_velocity")
+_AERO = ("position", "orientation", "density", "wake")
+_SURFACE = ("section", "geometry", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing", "shape")
+
+KINDS: dict[str, DeclarationKind] = {
+    k.keyword: k
+    for k in (
+        DeclarationKind("world", "world NAME", "world", parent=False, body=True, definition=False, properties=("earth",),
+                        listing="a world's property is 'earth FRAME'", resolver=resolve_frames.world, shares_names=False),
+        DeclarationKind("frame", "frame NAME : PARENT", "frame", parent=True, body=True, definition=False, properties=_FRAME,
+                        listing=_listing("a frame's properties are", _FRAME), resolver=resolve_frames.frame),
+        DeclarationKind("wind", "wind NAME : FRAME", "wind field", parent=True, body=True, definition=False, properties=None,
+                        listing="", resolver=resolve_wind.wind),
+        DeclarationKind("aero", "aero NAME : FRAME", "aero element", parent=True, body=True, definition=False, properties=_AERO,
+                        listing=_listing("the properties of aero are", _AERO), resolver=resolve_aero.aero),
+        DeclarationKind("surface", "surface NAME : AERO", "surface", parent=True, body=True, definition=False, properties=_SURFACE,
+                        listing=_listing("the properties of surface are", _SURFACE), resolver=resolve_aero.surface,
+                        repeated=("section",)),
+        DeclarationKind("query", "query NAME = ...", "query", parent=False, body=False, definition=True, properties=(),
+                        listing="", resolver=resolve_query.query),
+    )
+}
+
+
+def forms() -> str:
+    """"'world NAME', ... or 'query NAME = ...'": every declaration's form, for messages."""
+    quoted = [f"'{k.form}'" for k in KINDS.values()]
+    return ", ".join(quoted[:-1]) + " or " + quoted[-1]
