@@ -22,7 +22,9 @@ UNITS: dict[str, dict[str, float]] = {
     "lift_slope": {"per_rad": 1.0, "per_deg": 180.0 / math.pi},
 }
 
-SI_UNIT = {"length": "m", "angle": "rad", "velocity": "m/s", "angular_velocity": "rad/s", "time": "s",
+# kind -> the name of its SI unit: the one table of SI units. Inputs are in these units, and the columns
+# of describe and run name them (plan's UNIT_OF_KIND and plan_wind's UNIT are subsets of it).
+SI_UNIT: dict[str, str] = {"length": "m", "angle": "rad", "velocity": "m/s", "angular_velocity": "rad/s", "time": "s",
            "mass": "kg", "density": "kg/m^3", "force": "N", "moment": "N.m", "circulation": "m^2/s", "lift_slope": "1/rad",
            "dimensionless": "1"}
 
