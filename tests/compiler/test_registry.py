@@ -14,7 +14,7 @@ import re
 import pytest
 
 from conftest import ROOT
-from compiler import domains, plan, resolve, syntax, units
+from compiler import domains, plan, plan_wind, resolve, syntax, units
 from compiler.kinds import coordinates, declarations, orientations, queries
 from compiler.kinds.base import Reader
 
@@ -216,5 +216,6 @@ def test_plan_tables_agree_with_the_registries():
         assert (plan.INPUT_TYPES[name], plan.MAKE[name], plan.TO_VEC3[name]) == (kind.runtime_type, kind.maker, kind.to_cartesian)
     for name, kind in orientations.VALUED.items():
         assert (plan.INPUT_TYPES[name], plan.MAKE[name]) == (kind.runtime_type, kind.maker)
-    for kind, unit in getattr(plan, "UNIT_OF_KIND", {}).items():
-        assert units.SI_UNIT[kind] == unit
+    for table in (getattr(plan, "UNIT_OF_KIND", {}), getattr(plan_wind, "UNIT", {})):
+        for kind, unit in table.items():
+            assert units.SI_UNIT[kind] == unit
