@@ -76,7 +76,7 @@ class _Resolver:
                     self.sink.error("E205", "'world NAME' must be the first declaration of the file", decl.kind.span)
                 world = decl
             found[kind.keyword].append(decl)
-            if kind.keyword in ("frame", "aero"):
+            if kind.is_frame:
                 frames.append(decl)
             self._shape(decl, kind)
             if kind.shares_names:

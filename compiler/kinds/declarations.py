@@ -24,6 +24,7 @@ class DeclarationKind:
     resolver: Callable  # resolver(context, kind, declaration, index) -> the model's record, or None after an error
     shares_names: bool = True  # its name is one of the file's names (E202); the world's is not
     repeated: tuple[str, ...] = ()  # properties that may be given more than once
+    is_frame: bool = False  # declares a frame of the pose tree (an aero element is one), in source order among them
 
 
 def _listing(what: str, properties: tuple[str, ...]) -> str:
@@ -40,11 +41,11 @@ KINDS: dict[str, DeclarationKind] = {
         DeclarationKind("world", "world NAME", "world", parent=False, body=True, definition=False, properties=("earth",),
                         listing="a world's property is 'earth FRAME'", resolver=resolve_frames.world, shares_names=False),
         DeclarationKind("frame", "frame NAME : PARENT", "frame", parent=True, body=True, definition=False, properties=_FRAME,
-                        listing=_listing("a frame's properties are", _FRAME), resolver=resolve_frames.frame),
+                        listing=_listing("a frame's properties are", _FRAME), resolver=resolve_frames.frame, is_frame=True),
         DeclarationKind("wind", "wind NAME : FRAME", "wind field", parent=True, body=True, definition=False, properties=None,
                         listing="", resolver=resolve_wind.wind),
         DeclarationKind("aero", "aero NAME : FRAME", "aero element", parent=True, body=True, definition=False, properties=_AERO,
-                        listing=_listing("the properties of aero are", _AERO), resolver=resolve_aero.aero),
+                        listing=_listing("the properties of aero are", _AERO), resolver=resolve_aero.aero, is_frame=True),
         DeclarationKind("surface", "surface NAME : AERO", "surface", parent=True, body=True, definition=False, properties=_SURFACE,
                         listing=_listing("the properties of surface are", _SURFACE), resolver=resolve_aero.surface,
                         repeated=("section",)),
