@@ -50,8 +50,17 @@ def wrap_cpp(text: str, width: int = 100) -> str:
         if len(line) <= width or preprocessor or inside or block:
             out.append(line)
         else:
-            out.extend(_wrap_line(line, width))
+            out.extend(_wrap_stable(line, width))
     return "\n".join(out)
+
+
+def _wrap_stable(line: str, width: int) -> list[str]:
+    """The line wrapped, then any piece still too long wrapped again on its own until nothing changes,
+    so that wrapping the output again changes nothing. It ends: each piece holds fewer tokens."""
+    pieces = _wrap_line(line, width)
+    if pieces == [line]:
+        return pieces
+    return [out for piece in pieces for out in (_wrap_stable(piece, width) if len(piece) > width else [piece])]
 
 
 def _ends_in_block_comment(line: str, block: bool) -> bool:
@@ -81,6 +90,8 @@ def _wrap_line(line: str, width: int) -> list[str]:
     if tokens[-1][1].startswith("//"):  # a comment, alone or after code: wrapped at words above the code
         comment = tokens.pop()[1]
         marker = re.match(r"//[/!]?", comment).group(0)
+        if re.search(r"(\\|\?\?/)(\s|$)", comment):
+            return [line]  # a backslash at the end of a comment line would join the next line to it
         lines = _words(comment[len(marker):].split(), indent + marker, width)
         if not tokens:
             return lines

@@ -1,0 +1,216 @@
+"""compiler/wrap.py: generated C++ wrapped to 100 columns as a person would, changing only whitespace.
+
+The expected layouts are written by hand; the properties are checked against a tokenizer of this file's
+own (not the one of wrap.py), on random C++-like lines and on the generated code of every example."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+
+from hypothesis import Phase, given, settings, strategies as st
+
+from conftest import CXX98, EXAMPLES
+from compiler import emit, pipeline
+from compiler.wrap import wrap_cpp
+
+_TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\]|\\.)*\'|//[^\n]*|/\*.*?\*/|[A-Za-z_][A-Za-z_0-9]*'
+                    r"|[0-9.][0-9A-Za-z_.]*(?:[eE][-+][0-9]+[A-Za-z]*)?|<<=|>>=|::|->|<<|>>|<=|>=|==|!=|&&|\|\|"
+                    r"|\+\+|--|[-+*/%&|^]=|\S", re.S)
+
+
+def _tokens(text: str) -> tuple[list[str], list[str]]:
+    """(the code tokens in order, the words of the comments in order)."""
+    code, words = [], []
+    for token in _TOKEN.findall(text):
+        if token.startswith("//"):
+            words.extend(token[2:].split())
+        else:
+            code.append(token)
+    return code, words
+
+
+def _long_lines(text: str, width: int = 100) -> list[str]:
+    """Lines over the width, but for the allowed ones: preprocessor lines and a comment of a single word."""
+    return [line for line in text.split("\n") if len(line) > width and not line.lstrip().startswith("#")
+            and not re.fullmatch(r"\s*//\S*\s*\S+", line)]
+
+
+def _same(before: str, after: str) -> None:
+    assert _tokens(after) == _tokens(before)
+    assert not _long_lines(after), _long_lines(after)
+    assert wrap_cpp(after) == after
+
+
+# One rule each: the long line, then what a person would write.
+def test_long_call_breaks_after_commas_filling_lines_aligned_after_the_parenthesis():
+    line = ('    worldc::check_within(inputs.TankerCarriedNED.position.longitude, -1000000.0, 1000000.0, '
+            '"TankerCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);')
+    assert wrap_cpp(line) == (
+        '    worldc::check_within(inputs.TankerCarriedNED.position.longitude, -1000000.0, 1000000.0,\n'
+        '                         "TankerCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);')
+
+
+def test_call_without_room_after_its_parenthesis_breaks_right_after_it_indented_8_more():
+    line = ('    const worldc::wind::DrydenIntensity intensity_Turbulence = {sigma_Turbulence.x(), sigma_Turbulence.y(), '
+            'sigma_Turbulence.z(), scale_Turbulence.x(), scale_Turbulence.y(), scale_Turbulence.z()};')
+    assert wrap_cpp(line) == (
+        '    const worldc::wind::DrydenIntensity intensity_Turbulence = {\n'
+        '            sigma_Turbulence.x(), sigma_Turbulence.y(), sigma_Turbulence.z(), scale_Turbulence.x(),\n'
+        '            scale_Turbulence.y(), scale_Turbulence.z()};')
+
+
+def test_argument_still_too_long_is_wrapped_in_turn():
+    line = ('    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>('
+            'worldc::rotate(R_Airfield_Runway_, worldc::transform_point(R_Camera_Runway_.transpose(), '
+            'p_Runway_Camera_, at.xyz())));')
+    assert wrap_cpp(line) == (
+        '    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(\n'
+        '            worldc::rotate(R_Airfield_Runway_,\n'
+        '                           worldc::transform_point(R_Camera_Runway_.transpose(), p_Runway_Camera_,\n'
+        '                                                   at.xyz())));')
+
+
+def test_constructor_initializer_list_breaks_at_its_own_commas():
+    line = ('    : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul), '
+            'aero_ReceiverAero_(make_aero_ReceiverAero())')
+    assert wrap_cpp(line) == (
+        '    : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul),\n'
+        '      aero_ReceiverAero_(make_aero_ReceiverAero())')
+
+
+def test_expression_without_argument_list_breaks_before_the_lowest_operator():
+    line = ('    w += R_TankerBody_ReceiverBody_.transpose() * wind_value_at_point_one_ + '
+            'R_TankerWake_ReceiverBody_ * wind_value_at_point_two_;')
+    assert wrap_cpp(line) == (
+        '    w += R_TankerBody_ReceiverBody_.transpose() * wind_value_at_point_one_\n'
+        '            + R_TankerWake_ReceiverBody_ * wind_value_at_point_two_;')
+
+
+def test_assignment_of_one_long_operand_breaks_after_the_equals_sign():
+    line = '    R_ECEF_TankerCarriedNED_TankerBody_ = ' + 'R_ECEF_TankerCarriedNED_' * 3 + '.transpose();'
+    assert wrap_cpp(line) == (
+        '    R_ECEF_TankerCarriedNED_TankerBody_ =\n'
+        '            ' + 'R_ECEF_TankerCarriedNED_' * 3 + '.transpose();')
+
+
+def test_trailing_comment_moves_above_its_code_at_the_same_indentation():
+    line = ('        w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  '
+            '// wind \'TankerVortices\'')
+    assert wrap_cpp(line) == (
+        "        // wind 'TankerVortices'\n"
+        '        w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);')
+
+
+def test_comment_line_wraps_at_words_with_the_same_indentation():
+    line = ('    // query \'hdu_point_motion\': velocity of a point given in ReceiverHDU coordinates, as a '
+            'point of ReceiverHDU, relative to ECEF, in ReceiverCarriedNED axes')
+    assert wrap_cpp(line) == (
+        "    // query 'hdu_point_motion': velocity of a point given in ReceiverHDU coordinates, as a point of\n"
+        '    // ReceiverHDU, relative to ECEF, in ReceiverCarriedNED axes')
+
+
+def test_banner_with_a_path_longer_than_the_width_keeps_the_path_whole_on_its_own_line():
+    path = "examples/" + "very_long_folder_name/" * 5 + "refueling.world"
+    line = f"// Generated by worldc from {path} with templates/world.cpp.j2. DO NOT EDIT."
+    assert wrap_cpp(line) == f"// Generated by worldc from\n// {path}\n// with templates/world.cpp.j2. DO NOT EDIT."
+
+
+def test_preprocessor_and_short_lines_stay_byte_for_byte():
+    text = ('#error "refueling.hpp was generated for worldc runtime version 2: regenerate it with worldc build, '
+            'now, please"\n#define LONG_MACRO(a, b) \\\n    ' + "a + b + " * 15 + "a\n    int x;  // short\n")
+    assert wrap_cpp(text) == text
+
+
+def test_string_literals_are_never_split():
+    line = '    report("' + "a long message, with commas (and parentheses), " * 2 + '", "a, b", status);'
+    wrapped = wrap_cpp(line)
+    assert wrapped == ('    report("' + "a long message, with commas (and parentheses), " * 2 + '",\n'
+                       '           "a, b", status);')
+
+
+def test_template_arguments_break_after_a_comma_aligned_after_the_angle_bracket_only_when_needed():
+    line = ('typedef worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ReceiverCarriedNED> '
+            'hdu_point_motion_type;')
+    assert wrap_cpp(line) == (
+        'typedef worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF,\n'
+        '                         frame::ReceiverCarriedNED> hdu_point_motion_type;')
+
+
+def test_initializer_row_breaks_after_commas_inside_its_braces():
+    line = "    {{-1.0, -5.0, -0.2}, 1.2, -0.03490658503988659, " + ", ".join(["0.125"] * 12) + "},"
+    assert wrap_cpp(line) == (
+        "    {{-1.0, -5.0, -0.2}, 1.2, -0.03490658503988659, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125,\n"
+        "     0.125, 0.125, 0.125, 0.125, 0.125},")
+
+
+def test_line_inside_a_block_comment_is_left_alone():
+    text = "/* a block comment\n   " + "word " * 30 + "\n*/"
+    assert wrap_cpp(text) == text
+
+
+# Properties on random C++-like lines (no target phase: its search costs far more than the tests).
+_PHASES = (Phase.explicit, Phase.reuse, Phase.generate, Phase.shrink)
+_NAMES = st.text("abcdefgh_", max_size=22).map(lambda s: f"n{s}z")
+_ATOMS = st.one_of(_NAMES, st.builds("worldc::{}".format, _NAMES), st.builds("{}.{}()".format, _NAMES, _NAMES),
+                   st.builds("{}->{}".format, _NAMES, _NAMES), st.sampled_from(["-0.03490658503988659", "1e-9", "7ul", "0.0"]),
+                   st.sampled_from(['"[-1e9, 1e9] m"', '"a, (b)"', "','", '"x // not a comment"']))
+_EXPRESSIONS = st.recursive(_ATOMS, lambda inner: st.one_of(
+    st.builds(lambda f, args: f"{f}({', '.join(args)})", _NAMES, st.lists(inner, max_size=6)),
+    st.builds(lambda t, a, args: f"worldc::{t}<frame::{a}, frame::{a}>({', '.join(args)})", _NAMES, _NAMES,
+              st.lists(inner, max_size=3)),
+    st.builds(lambda a, op, b: f"{a} {op} {b}", inner, st.sampled_from(["+", "-", "*", "==", "&&"]), inner),
+    st.builds(lambda items: "{" + ", ".join(items) + "}", st.lists(inner, min_size=1, max_size=5))), max_leaves=12)
+_WORDS = st.lists(st.one_of(_NAMES, st.integers(90, 120).map(lambda n: ("examples/a_folder." * 9)[:n])), max_size=12).map(" ".join)
+_LINES = st.builds(lambda depth, code, kind, comment: "    " * depth + {
+    "call": f"{code};", "assign": f"x_{depth} = {code};", "plus": f"w += {code};", "return": f"return {code};",
+    "comment": f"// {comment}"}[kind] + (f"  // {comment}" if comment and kind != "comment" else ""),
+    st.integers(0, 3), _EXPRESSIONS, st.sampled_from(["call", "assign", "plus", "return", "comment"]), _WORDS)
+
+
+@settings(max_examples=150, deadline=None, phases=_PHASES)
+@given(st.lists(_LINES, min_size=1, max_size=3).map("\n".join))
+def test_random_lines_keep_their_tokens_fit_the_width_and_wrap_to_themselves(text):
+    wrapped = wrap_cpp(text)
+    _same(text, wrapped)
+    for line in text.split("\n"):
+        if len(line) <= 100:
+            assert wrap_cpp(line) == line
+
+
+@settings(max_examples=60, deadline=None, phases=_PHASES)
+@given(_LINES, st.integers(30, 120))
+def test_any_width_keeps_the_tokens_and_wraps_to_itself(line, width):
+    """At a narrow width some code cannot fit (a 24-letter name nested 3 deep): only meaning and
+    idempotence are required there, and the line is never made wider than it was."""
+    wrapped = wrap_cpp(line, width)
+    assert _tokens(wrapped) == _tokens(line)
+    assert wrap_cpp(wrapped, width) == wrapped
+    assert max(len(out) for out in wrapped.split("\n")) <= max(len(line), width)
+
+
+# The generated code of every example, wrapped.
+def _generated() -> dict[str, str]:
+    files = {}
+    for world, sources in [(path, 1) for path in EXAMPLES] + [(EXAMPLES[0], 3)]:
+        _, plan = pipeline.plan_world(str(world), sources)
+        files.update({f"{sources}/{name}": text for name, text in emit.emit_world(plan).items()})
+    return files
+
+
+def test_generated_code_of_every_example_fits_in_100_columns_once_wrapped():
+    files = _generated()
+    assert sum(len(_long_lines(text)) for text in files.values()) > 100  # what the issue is about
+    for name, text in files.items():
+        _same(text, wrap_cpp(text))
+        assert text.endswith("\n") and wrap_cpp(text).endswith("\n") and "  \n" not in wrap_cpp(text), name
+
+
+def test_wrapped_refueling_still_compiles_as_strict_cxx98(tmp_path):
+    """One syntax-only compile (about 2 s): the wrapped layout is still valid C++98."""
+    _, plan = pipeline.plan_world(str(next(p for p in EXAMPLES if p.stem == "refueling")))
+    for name, text in emit.emit_world(plan).items():
+        (tmp_path / name).write_text(wrap_cpp(text))
+    done = subprocess.run(CXX98 + ["-fsyntax-only", "-I", str(tmp_path), str(tmp_path / "refueling.cpp")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
