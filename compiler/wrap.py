@@ -6,19 +6,21 @@ tokens stay in the same order and the C++ means the same. Lines that fit are lef
 
 Rules (house style: 4-space indent, Google/Eigen-like):
 - A too-long argument list `f(a, b, c)` (or braced list `{a, b}`) is broken after its commas, filling
-  each line with as many arguments as fit. The continuation lines align one column after the opening
-  bracket when every argument fits there and it takes no more lines; otherwise the break goes right
-  after the bracket, indented 8 more than the line holding it. An argument still too long is wrapped
-  in turn. Among several lists the one giving the fewest lines wins; ties go to the first.
+  each line with as many arguments as fit (fill, not one per line). The continuation lines align one
+  column after the opening bracket, unless a break right after the bracket, indented 8 more than the
+  line holding it, takes fewer lines (or as many, when an argument would not fit whole at the aligned
+  column). An argument still too long is wrapped in turn. Of several lists on a line, the one giving
+  the fewest lines wins; ties go to the first.
 - A line with top-level commas (a constructor's `: a(x), b(y)` list) breaks at those commas first.
 - Binary operators (spaced ` + `, ` * `, ` == `...) are an alternative: break before the operator of the
   lowest precedence, or after an assignment (` = `, ` += `), whichever gives fewer lines.
 - Template `<...>` and index `[...]` lists break after a comma, aligned after `<`, only when nothing
-  else fits. `::`, `->`, `<<`, literals and comments are single tokens: never split.
+  else fits; then any top-level space (a long return type, then the name indented 8 more). `::`, `->`, `<<`, literals and comments are single tokens: never split.
 - A trailing comment moves above its code at the same indentation; comment-only lines wrap at words.
 - Preprocessor lines (and their `\\` continuations) and lines inside `/* */` stay as they are.
 The only lines left longer than the width: preprocessor lines, a comment line holding one word longer
-than the width (a long path in the banner), and code with no break point at all (one long token).
+than the width (a long path in the banner), and code where a token longer than the width, with what is
+glued to it (`name(`, `name;`), cannot be broken.
 """
 
 from __future__ import annotations
@@ -50,6 +52,7 @@ def wrap_cpp(text: str, width: int = 100) -> str:
         if len(line) <= width or preprocessor or inside or block:
             out.append(line)
         else:
+            _lay.cache_clear()
             out.extend(_wrap_stable(line, width))
     return "\n".join(out)
 
@@ -95,12 +98,8 @@ def _wrap_line(line: str, width: int) -> list[str]:
         lines = _words(comment[len(marker):].split(), indent + marker, width)
         if not tokens:
             return lines
-        if len(indent) + len(_flat(tokens)) > width:
-            lines.extend(_lines(_lay(tuple(tokens), len(indent), len(indent), width, True), indent))
-        else:
-            lines.append(indent + _flat(tokens))
-        return lines
-    return _lines(_lay(tuple(tokens), len(indent), len(indent), width, True), indent)
+    layout = _lay(tuple(tokens), len(indent), len(indent), width, True)
+    return lines + [indent + layout[0], *layout[1:]]
 
 
 def _words(words: list[str], prefix: str, width: int) -> list[str]:
@@ -112,10 +111,6 @@ def _words(words: list[str], prefix: str, width: int) -> list[str]:
             current = prefix
         current += " " + word
     return lines + [current]
-
-
-def _lines(layout: tuple[str, ...], indent: str) -> list[str]:
-    return [indent + layout[0], *layout[1:]]
 
 
 def _flat(tokens) -> str:
@@ -162,7 +157,7 @@ def _score(layout, col: int, width: int) -> tuple[int, int]:
     return sum(max(0, w - width) for w in widths), len(layout)
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=None)  # emptied before each line: the layouts of its parts are shared
 def _lay(tokens: tuple, col: int, indent: int, width: int, statement: bool = False) -> tuple[str, ...]:
     """The tokens laid out from column `col` on a line indented by `indent`: the first line's text
     (without its indentation), then whole continuation lines. `statement`: they start a statement."""
@@ -189,8 +184,12 @@ def _lay(tokens: tuple, col: int, indent: int, width: int, statement: bool = Fal
     def score(layout):
         return _score(layout, col, width)
     best = min(options, key=score, default=(flat,))
-    if score(best)[0]:  # templates and indices only when nothing else fits; unchanged if nothing helps
-        best = min([best, *last_resort, (flat,)], key=score)
+    if score(best)[0]:  # only when nothing else fits: templates, indices, any space (after a return type)
+        gaps = [i for i in top if i and tokens[i][0]]
+        if gaps:
+            words = [tokens[a:b] for a, b in zip([0] + gaps, gaps + [len(tokens)])]
+            last_resort.append(_fill(words, indent + _MORE if statement else col, width, first_col=col))
+        best = min([best, *last_resort, (flat,)], key=score)  # unchanged if nothing helps
     return best
 
 

@@ -144,6 +144,26 @@ def test_initializer_row_breaks_after_commas_inside_its_braces():
         "     0.125, 0.125, 0.125, 0.125, 0.125},")
 
 
+def test_long_return_type_breaks_before_the_function_name_as_a_last_resort():
+    name = "pose_of_the_probe_relative_to_the_root_number_12"
+    line = f"    {name}_type {name}(worldc::Status& status) const;"
+    assert wrap_cpp(line) == f"    {name}_type\n            {name}(worldc::Status& status) const;"
+
+
+def test_token_longer_than_the_width_is_the_only_code_left_too_long_and_stays_whole():
+    name = "B" * 150
+    line = f"    worldc::check_within(inputs.{name}.position.x, -1000000000.0, 1000000000.0, \"{name}\", status);"
+    wrapped = wrap_cpp(line)
+    assert _tokens(wrapped) == _tokens(line) and wrap_cpp(wrapped) == wrapped
+    assert wrapped == (f"    worldc::check_within(\n            inputs.{name}.position.x,\n"
+                       f"            -1000000000.0, 1000000000.0,\n            \"{name}\",\n            status);")
+
+
+def test_comment_ending_in_a_backslash_is_not_moved_above_its_code():
+    line = "    x = compute_something_long(argument_one, argument_two);  // a Windows path C:\\temp\\" + "x" * 40 + "\\"
+    assert wrap_cpp(line) == line
+
+
 def test_line_inside_a_block_comment_is_left_alone():
     text = "/* a block comment\n   " + "word " * 30 + "\n*/"
     assert wrap_cpp(text) == text
