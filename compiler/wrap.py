@@ -181,6 +181,7 @@ def _lay(tokens: tuple, col: int, indent: int, width: int, statement: bool = Fal
         cuts = [i for i in top if 0 < i < len(tokens) - 1 and tokens[i][1] in level and tokens[i][0] and tokens[i + 1][0]]
         if cuts:
             options.append(_break_operators(tokens, cuts, level is _LEVELS[0], col, indent, width, statement))
+
     def score(layout):
         return _score(layout, col, width)
     best = min(options, key=score, default=(flat,))
