@@ -14,8 +14,10 @@ Rules (house style: 4-space indent, Google/Eigen-like):
 - A line with top-level commas (a constructor's `: a(x), b(y)` list) breaks at those commas first.
 - Binary operators (spaced ` + `, ` * `, ` == `...) are an alternative: break before the operator of the
   lowest precedence, or after an assignment (` = `, ` += `), whichever gives fewer lines.
-- Template `<...>` and index `[...]` lists break after a comma, aligned after `<`, only when nothing
-  else fits; then any top-level space (a long return type, then the name indented 8 more). `::`, `->`, `<<`, literals and comments are single tokens: never split.
+- Template `<...>` and index `[...]` lists break after a comma, aligned after `<` (or, when there is no
+  room, right after `<` like a call), only when nothing else fits; then any top-level space (a long
+  return type, then the name indented 8 more).
+- `::`, `->`, `<<`, literals and comments are single tokens: never split.
 - A trailing comment moves above its code at the same indentation; comment-only lines wrap at words.
 - Preprocessor lines (and their `\\` continuations) and lines inside `/* */` stay as they are.
 The only lines left longer than the width: preprocessor lines, a comment line holding one word longer
@@ -202,13 +204,12 @@ def _break_list(tokens, i: int, j: int, col: int, indent: int, width: int) -> tu
     after = col + len(head)
     filled = _fill(items, after, width)
     aligned = (head + filled[0],) + filled[1:]
-    if tokens[i][1] in "<[":  # types and indices: aligned only, never a break right after the bracket
-        return aligned
     more = indent + _MORE
     filled = _fill(items, more, width)
     broken = (head, " " * more + filled[0]) + filled[1:]
-    # Aligned wins a tie only when no argument had to be split: a break at the bracket reads better.
-    fits = all(after + len(_flat(item)) <= width for item in items)
+    # Aligned wins a tie only when no argument had to be split (a break at the bracket reads better),
+    # and always for a template list (a type is read as one piece: break it after `<` only if needed).
+    fits = tokens[i][1] == "<" or all(after + len(_flat(item)) <= width for item in items)
     return min((aligned, broken) if fits else (broken, aligned), key=lambda layout: _score(layout, col, width))
 
 
