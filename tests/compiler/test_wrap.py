@@ -137,6 +137,13 @@ def test_template_arguments_break_after_a_comma_aligned_after_the_angle_bracket_
         '                         frame::ReceiverCarriedNED> hdu_point_motion_type;')
 
 
+def test_type_of_long_frame_names_breaks_right_after_its_angle_bracket_when_aligned_cannot_fit():
+    frames = [f"frame::{axis}{'a' * 60}" for axis in "XYZ"]
+    line = f"    return worldc::AngularVelocity<{', '.join(frames)}>(R_ECEF_TankerCarriedNED_.transpose() * t.angular);"
+    assert wrap_cpp(line) == (f"    return worldc::AngularVelocity<\n            {frames[0]},\n            {frames[1]},\n"
+                              f"            {frames[2]}>(\n                    R_ECEF_TankerCarriedNED_.transpose() * t.angular);")
+
+
 def test_initializer_row_breaks_after_commas_inside_its_braces():
     line = "    {{-1.0, -5.0, -0.2}, 1.2, -0.03490658503988659, " + ", ".join(["0.125"] * 12) + "},"
     assert wrap_cpp(line) == (
