@@ -17,8 +17,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from . import cpp
-from .kinds import coordinates
 
 
 @dataclass(frozen=True)
@@ -82,18 +80,3 @@ DOMAINS: dict[str, Domain] = {
         Domain("chord", 1e-3, 1e3, "m", "chord of a lifting-surface section", "a strip's area divides by it"),
     )
 }
-
-
-def check(domain: str, expr: str, element: str, field: str) -> str:
-    """The C++ call that checks `expr` against `domain` and records (element, field) in `status` when
-    it fails: NaN and infinities as not finite, a finite value outside as out of its domain."""
-    d = DOMAINS[domain]
-    names = f"{cpp.string(element)}, {cpp.string(field)}"
-    if domain == "latitude":  # its own code, latitude_out_of_range
-        return f"worldc::check_latitude({expr}, {names}, status)"
-    return f"worldc::check_within({expr}, {cpp.double(d.low)}, {cpp.double(d.high)}, {names}, {cpp.string(d.text)}, status)"
-
-
-def of_coordinate(component: str, unit_kind: str) -> str:
-    """The domain of one coordinate of a position: its entry in the coordinate registry."""
-    return coordinates.domain(component, unit_kind)

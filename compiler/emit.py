@@ -18,7 +18,7 @@ from pathlib import Path
 
 import jinja2
 
-from . import printed
+from . import printed, wrap
 
 TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
 
@@ -38,6 +38,8 @@ def _environment() -> jinja2.Environment:
 def render(template: str, **context) -> str:
     """One template rendered and checked against the house rules for generated text."""
     text = _environment().get_template(template).render(template=template, **context)
+    if template.endswith((".cpp.j2", ".hpp.j2")):
+        text = wrap.wrap_cpp(text)  # at most 100 columns, broken as a person would
     _check_text(template, text)
     return text
 

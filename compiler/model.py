@@ -9,15 +9,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .diagnostics import Span
-from .kinds import coordinates, orientations
+from .kinds import orientations
 
 ROOT = "RootFrame"
-
-# Views of the registries (compiler/kinds) for the code that reads them by kind: the components of
-# each coordinate kind and of each orientation kind that takes values, with the unit kind of each.
-COORDINATES: dict[str, tuple[tuple[str, str], ...]] = {name: kind.pairs for name, kind in coordinates.KINDS.items()}
-ORIENTATIONS: dict[str, tuple[tuple[str, str], ...]] = {name: kind.pairs for name, kind in orientations.VALUED.items()}
-ORIENTATION_WORDS = orientations.WORDS
 
 ELLIPSOIDS = ("wgs84",)
 

@@ -26,34 +26,13 @@ from dataclasses import dataclass
 from typing import Callable
 
 from . import domains, model, plan_aero, plan_sources, plan_wind
+from .kinds import coordinates, orientations, queries
+from .units import SI_UNIT
 from .model import ROOT
 from .plan_ir import (MAT3, TWIST, VEC3, Assign, Binary, Braced, Call, Comment, Declare, Do, Element, Field,
                       FrameTag, Input, Integer, Local, Loop, Make, Member, Method, Number, Param, Return, Store,
                       T, Text, Transposed, Type, UnlessOk, Variable, Word, Zero, Invoke, lines as statement_lines, reads_inputs, walk)
 
-INPUT_TYPES = {
-    "cartesian": "Cartesian",
-    "spherical": "Spherical",
-    "cylindrical": "Cylindrical",
-    "wgs84": "Geodetic",
-    "euler321": "Euler321",
-    "quaternion_wxyz": "Quaternion",
-}
-TO_VEC3 = {
-    "cartesian": "to_vec3",
-    "spherical": "cartesian_from_spherical",
-    "cylindrical": "cartesian_from_cylindrical",
-    "wgs84": "ecef_from_geodetic",
-}
-MAKE = {
-    "cartesian": "cartesian",
-    "spherical": "spherical",
-    "cylindrical": "cylindrical",
-    "wgs84": "geodetic",
-    "euler321": "euler321",
-    "quaternion_wxyz": "quaternion",
-}
-UNIT_OF_KIND = {"length": "m", "angle": "rad", "dimensionless": "1", "velocity": "m/s", "angular_velocity": "rad/s"}
 _ZERO = Zero(VEC3)
 _ONE = Zero(MAT3)  # the identity
 # A function body longer than this many lines is split into private member functions of at most about
@@ -132,7 +111,7 @@ def _stored(member, function: str, *args) -> Store:
 
 def _literal_position(kind: str, values) -> tuple[str, Call]:
     """The function and argument (for `_stored`) that give a constant position in `kind` coordinates."""
-    return TO_VEC3[kind], Call(MAKE[kind], tuple(Number(v) for v in values))
+    return f"{kind}.to_cartesian", Call(f"{kind}.maker", tuple(Number(v) for v in values))
 
 
 @dataclass(frozen=True)
@@ -499,15 +478,15 @@ class _Planner:
         orientation = frame.orientation
         if orientation is not None and not frame.orientation_is_input:
             if orientation.kind == "ned":
-                rotation = ("rotation_ecef_from_ned", Number(frame.position.values[0]), Number(frame.position.values[1]))
+                rotation = ("ned.to_rotation", Number(frame.position.values[0]), Number(frame.position.values[1]))
             elif orientation.kind == "euler321" and any(orientation.values):
-                rotation = ("rotation_from_euler321", Call("euler321", tuple(Number(v) for v in orientation.values)))
+                rotation = ("euler321.to_rotation", Call("euler321.maker", tuple(Number(v) for v in orientation.values)))
             elif orientation.kind == "quaternion_wxyz":
                 w, x, y, z = orientation.values
                 norm = (w * w + x * x + y * y + z * z) ** 0.5
                 unit = (w / norm, x / norm, y / norm, z / norm)
                 if unit != (1.0, 0.0, 0.0, 0.0):
-                    rotation = ("rotation_from_quaternion", Call("quaternion", tuple(Number(v) for v in unit)))
+                    rotation = ("quaternion_wxyz.to_rotation", Call("quaternion_wxyz.maker", tuple(Number(v) for v in unit)))
         return rotation, position
 
     def _part(self, type_: Type, frames: tuple[str, str], comment: str, inputs: list[_Part], per_step: str,
@@ -926,39 +905,37 @@ class _Planner:
                 ned = frame.orientation_is_input and frame.orientation.kind == "ned"
                 if frame.position_is_input:
                     kind = frame.position.kind
-                    fields.append(Variable(T(INPUT_TYPES[kind]), "position", _position_comment(frame)))
-                    for component, unit_kind in model.COORDINATES[kind]:
-                        scalar(f"position.{component}", UNIT_OF_KIND[unit_kind], f"{component} of O_{name} relative to {frame.pose_parent} ({kind})",
-                               domains.of_coordinate(component, unit_kind))
+                    fields.append(Variable(T(kind), "position", _position_comment(frame)))
+                    for c in coordinates.KINDS[kind].components:
+                        scalar(f"position.{c.name}", SI_UNIT[c.unit], f"{c.name} of O_{name} relative to {frame.pose_parent} ({kind})", c.domain)
                     p = moving_part(VEC3, f"position of O_{name} relative to O_{parent}, in {parent} axes")
                     if ned:
                         # Position and NED axes from one sine and cosine of each angle.
                         R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
                         statements.append(Do(Call("ned_frame_at", (Input((name, "position")), p.expr, R.expr)), "position, then north, east, down there"))
                     else:
-                        statements.append(_stored(p.expr, TO_VEC3[kind], Input((name, "position"))))
+                        statements.append(_stored(p.expr, f"{kind}.to_cartesian", Input((name, "position"))))
                 if frame.orientation_is_input and not ned:
                     kind = frame.orientation.kind
-                    fields.append(Variable(T(INPUT_TYPES[kind]), "orientation", f"of {name} relative to {frame.pose_parent} ({kind})"))
+                    fields.append(Variable(T(kind), "orientation", f"of {name} relative to {frame.pose_parent} ({kind})"))
                     quaternion = kind == "quaternion_wxyz"
                     R = moving_part(MAT3, f"orientation of '{name}' relative to '{parent}'")
-                    for component, unit_kind in model.ORIENTATIONS[kind]:
-                        scalar(f"orientation.{component}", UNIT_OF_KIND[unit_kind], f"{component} of {name} relative to {frame.pose_parent} ({kind})",
-                               "" if quaternion else "angle")
+                    for c in orientations.KINDS[kind].components:
+                        scalar(f"orientation.{c.name}", SI_UNIT[c.unit], f"{c.name} of {name} relative to {frame.pose_parent} ({kind})", c.domain)
                     orientation = Input((name, "orientation"))
                     if quaternion:
                         checks.append(Check(Call("check_unit_quaternion", (orientation, Text(name), Text("orientation"), Local("status")))))
                         defaults.append(Assign(Field(Field(Member(name), "orientation"), "w"), Number(1.0)))
-                        statements.append(_stored(R.expr, "rotation_from_quaternion", Call("normalized", (orientation,))))
+                        statements.append(_stored(R.expr, f"{kind}.to_rotation", Call("normalized", (orientation,))))
                     else:
-                        statements.append(_stored(R.expr, "rotation_from_euler321", orientation))
+                        statements.append(_stored(R.expr, f"{kind}.to_rotation", orientation))
                 self.edge_poses[name] = _Pose(R, p)
                 updates.append(EdgeUpdate(name, tuple(statements)))
             for which, unit, what in (("velocity", "m/s", f"of O_{name}"), ("angular_velocity", "rad/s", f"of {name}")):
                 motion = frame.motion(which)
                 if motion is None or motion.kind != "input":
                     continue
-                fields.append(Variable(T("Cartesian"), which, f"{what} relative to {frame.twist_parent}, in {motion.in_frame} axes [{unit}]"))
+                fields.append(Variable(T("cartesian"), which, f"{what} relative to {frame.twist_parent}, in {motion.in_frame} axes [{unit}]"))
                 for component in "xyz":
                     scalar(f"{which}.{component}", unit, f"{component} of the {which.replace('_', ' ')} {what} relative to {frame.twist_parent}, in {motion.in_frame} axes",
                            which)
@@ -975,13 +952,13 @@ class _Planner:
             variable = f"at_{name}"
             # The query checks the Cartesian point it receives; run checks the coordinates of another kind
             # before converting them (a latitude beyond a pole would give a valid point).
-            columns = tuple(Column(f"{name}.at.{component}", UNIT_OF_KIND[unit_kind], f"{component} of the point in {subject} ({kind})",
-                                   Field(Local(variable), component),
+            columns = tuple(Column(f"{name}.at.{c.name}", SI_UNIT[c.unit], f"{c.name} of the point in {subject} ({kind})",
+                                   Field(Local(variable), c.name),
                                    None if kind == "cartesian" else
-                                   check_call(domains.of_coordinate(component, unit_kind), Field(Local(variable), component), name, f"at.{component}"))
-                            for component, unit_kind in model.COORDINATES[kind])
-            argument = Make(T("Point", FrameTag(subject, qualified=True)), (Call(TO_VEC3[kind], (Local(variable),)),))
-            return (Method(Local("at"), "xyz"), (Param(T("Point", FrameTag(subject)), "at"),), (Variable(T(INPUT_TYPES[kind]), variable),),
+                                   check_call(c.domain, Field(Local(variable), c.name), name, f"at.{c.name}"))
+                            for c in coordinates.KINDS[kind].components)
+            argument = Make(T("Point", FrameTag(subject, qualified=True)), (Call(f"{kind}.to_cartesian", (Local(variable),)),))
+            return (Method(Local("at"), "xyz"), (Param(T("Point", FrameTag(subject)), "at"),), (Variable(T(kind), variable),),
                     columns, (argument,))
         member = self._member(self.constants, VEC3, f"point_{name}", f"the point of query '{name}', in {subject} coordinates",
                               (1, self.query_positions[name], 0, "point", "", ()))
@@ -992,14 +969,9 @@ class _Planner:
         return _checked(self._unchecked_query(query), query)
 
     def _unchecked_query(self, query: model.Query) -> QueryPlan:
-        if query.kind in ("aero_wrench", "delta_wrench", "mean_wind", "circulation", "angle_of_attack"):
-            return self._aero_query(query)
-        if query.kind in ("wind", "relative_wind"):
-            return self._wind_query(query)
-        if query.kind in ("velocity", "angular_velocity", "twist"):
-            return self._motion_query(query)
-        if query.kind == "wrench":
-            return self._wrench_query(query)
+        family = queries.KINDS[query.kind].plan
+        if family in self._FAMILIES:
+            return self._FAMILIES[family](self, query)
         subject, reference, target = query.of, query.relative_to, query.in_frame
         pose = self._relative(subject, reference)
         of_tag, ref_tag = FrameTag(subject), FrameTag(reference)
@@ -1096,7 +1068,7 @@ class _Planner:
         elif query.at is not None:
             coordinates, parameters, variables, argument_columns, arguments = self._point(query, subject)
             at_tag, where = T("PointOf", of_tag), f"a point given in {subject} coordinates"
-        relative = query.kind == "relative_wind"
+        relative = queries.KINDS[query.kind].twists == "earth"
         return_type = T("RelativeWindAt" if relative else "WindAt", at_tag, in_tag)
         w = Local("w")
         lines = [Declare(VEC3, "w", _ZERO, const=False)]
@@ -1202,7 +1174,7 @@ class _Planner:
         """Results of the last step's lifting-line solve: the delta wrench and the mean wind of an
         element, or the spanwise circulation and effective angle of attack of one surface."""
         name = query.name
-        if query.kind in ("circulation", "angle_of_attack"):
+        if queries.KINDS[query.kind].subject == "surface":
             surface = next(s for s in self.world.surfaces if s.name == query.of)
             binding = self.aero_bindings[surface.aero]
             plan = next(s for s in binding.surfaces if s.name == surface.name)
@@ -1250,7 +1222,7 @@ class _Planner:
         of_tag = FrameTag(subject)
         at_tag = of_tag
         wrench = Method(Local("wrench"), "value")
-        variables = [Variable(T("Cartesian"), f"force_{name}"), Variable(T("Cartesian"), f"moment_{name}")]
+        variables = [Variable(T("cartesian"), f"force_{name}"), Variable(T("cartesian"), f"moment_{name}")]
         columns = [Column(f"{name}.given.{part}.{c}", unit, f"{c} of the {part} given in {subject} axes", Field(Local(f"{part}_{name}"), c))
                    for part, unit in (("force", "N"), ("moment", "N.m")) for c in "xyz"]
         parameters = [Param(T("WrenchAt", of_tag, of_tag), "wrench")]
@@ -1356,20 +1328,31 @@ def _summary(frame: model.Frame) -> str:
 
 def _position_comment(frame: model.Frame) -> str:
     kind = frame.position.kind
-    units = ", ".join(f"{c} [{UNIT_OF_KIND[k]}]" for c, k in model.COORDINATES[kind])
+    units = ", ".join(f"{c.name} [{SI_UNIT[c.unit]}]" for c in coordinates.KINDS[kind].components)
     return f"of O_{frame.name} relative to {frame.pose_parent}: {units}"
 
 
+def _read_columns(query: str, result, kind, prefix: str) -> tuple[Column, ...]:
+    """The columns of a result in the representation `kind` (a coordinate or orientation kind): each read
+    of its reader, applied to the result, to a method of it, or to a runtime function of it."""
+    reader = kind.reader
+    base = Method(result, reader.method) if reader.method else Call(f"{kind.name}.reader", (result,)) if reader.function else result
+    columns = []
+    for r in reader.reads:
+        if r.index is not None:
+            read = Element(base, tuple(Integer(k) for k in r.index))
+        else:
+            read = Method(base, r.accessor) if r.call else Field(base, r.accessor)
+        columns.append(Column(f"{query}{prefix}.{r.column}", SI_UNIT[r.unit], f"{r.column} ({kind.name})", read))
+    return tuple(columns)
+
+
 def _position_columns(query: str, result, representation: str, prefix: str) -> tuple[Column, ...]:
-    if representation == "wgs84":
-        geodetic = Call("geodetic", (result,))
-        reads = [("latitude", "rad", Field(geodetic, "latitude")), ("longitude", "rad", Field(geodetic, "longitude")),
-                 ("height", "m", Field(geodetic, "height"))]
-    elif representation in ("spherical", "cylindrical"):
-        reads = [(c, UNIT_OF_KIND[k], Field(Method(result, representation), c)) for c, k in model.COORDINATES[representation]]
-    else:
-        reads = [(c, "m", Method(result, c)) for c in "xyz"]
-    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} ({representation})", read) for c, unit, read in reads)
+    return _read_columns(query, result, coordinates.KINDS[representation], prefix)
+
+
+def _orientation_columns(query: str, result, representation: str, prefix: str) -> tuple[Column, ...]:
+    return _read_columns(query, result, orientations.KINDS[representation], prefix)
 
 
 def _wind_member(name: str) -> str:
@@ -1380,11 +1363,7 @@ def _vector_columns(query: str, result, prefix: str, unit: str, what: str) -> tu
     return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} of the {what}", Method(result, c)) for c in "xyz")
 
 
-def _orientation_columns(query: str, result, representation: str, prefix: str) -> tuple[Column, ...]:
-    if representation == "euler321":
-        reads = [(c, "rad", Field(Method(result, "euler321"), c)) for c in ("yaw", "pitch", "roll")]
-    elif representation == "matrix":
-        reads = [(f"r{i + 1}{j + 1}", "1", Element(Method(result, "matrix"), (Integer(i), Integer(j)))) for i in range(3) for j in range(3)]
-    else:
-        reads = [(c, "1", Field(Method(result, "quaternion"), c)) for c in "wxyz"]
-    return tuple(Column(f"{query}{prefix}.{c}", unit, f"{c} ({representation})", read) for c, unit, read in reads)
+# The planner of each family of query kinds (compiler/kinds/queries.py: QueryKind.plan); pose, position
+# and orientation queries are planned by _unchecked_query itself.
+_Planner._FAMILIES = {"aero": _Planner._aero_query, "wind": _Planner._wind_query, "motion": _Planner._motion_query,
+                      "wrench": _Planner._wrench_query}

@@ -53,7 +53,7 @@ def bind(wind: model.Wind, member: str) -> WindBinding:
             continue
         unit = units.SI_UNIT[parameter.unit]
         if parameter.shape == "vector":
-            fields.append(Variable(T("Cartesian"), parameter.name, f"{parameter.meaning} [{unit}]"))
+            fields.append(Variable(T("cartesian"), parameter.name, f"{parameter.meaning} [{unit}]"))
             columns += [(f"{wind.name}.{parameter.name}.{c}", unit, f"{c} of {parameter.meaning}", parameter.domain) for c in "xyz"]
         else:
             fields.append(Variable(T("double"), parameter.name, f"{parameter.meaning} [{unit}]"))

@@ -9,30 +9,39 @@ from __future__ import annotations
 
 from . import cpp, wind_models
 from . import plan_ir as ir
+from .kinds import coordinates, orientations
 
 # Runtime functions, by vocabulary name.
 _NAMESPACE_OF_FUNCTION = {
-    "worldc": ("add_vectors", "cartesian", "cartesian_from_cylindrical", "cartesian_from_spherical", "chain_twist",
-               "check_latitude", "check_unit_quaternion", "check_within", "compose_positions", "compose_rotations",
-               "cylindrical", "ecef_from_geodetic", "euler321", "geodetic", "ned_frame_at", "negate_vector", "normalized",
-               "quaternion", "relative_position", "relative_rotation", "relative_twist", "rotate", "rotate_back",
-               "rotation_ecef_from_ned", "rotation_from_euler321", "rotation_from_quaternion", "spherical",
-               "subtract_vectors", "to_vec3", "transform_point", "translate_point", "transport_rate_ned"),
+    "worldc": ("add_vectors", "chain_twist", "check_latitude", "check_unit_quaternion", "check_within", "compose_positions",
+               "compose_rotations", "ned_frame_at", "negate_vector", "normalized", "relative_position", "relative_rotation",
+               "relative_twist", "rotate", "rotate_back", "subtract_vectors", "to_vec3", "transform_point", "translate_point",
+               "transport_rate_ned"),
     "worldc::wind": tuple(f for m in wind_models.MODELS.values() for f in m.functions),
 }
 FUNCTIONS = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_FUNCTION.items() for name in names}
 FUNCTIONS.update({"aero_section": "worldc::aero::section", "aero_check_shape": "worldc::aero::check_shape"})
+# A coordinate or orientation kind's functions are its registry entry's: KIND.maker, KIND.to_cartesian,
+# KIND.to_rotation, KIND.reader (the function that reads a result in that representation).
+for _kinds in (coordinates.KINDS, orientations.KINDS):
+    for _kind in _kinds.values():
+        FUNCTIONS.update({f"{_kind.name}.{what}": spelled for what, spelled in (
+            ("maker", _kind.maker), ("to_cartesian", getattr(_kind, "to_cartesian", "")),
+            ("to_rotation", getattr(_kind, "to_rotation", "")), ("reader", _kind.reader.function if _kind.reader else ""))
+            if spelled})
 
 # Runtime types, by vocabulary name ('wind' types come from the wind model's entry).
 _NAMESPACE_OF_TYPE = {
-    "worldc": ("AngularVelocity", "Cartesian", "Cylindrical", "Euler321", "Geodetic", "Mat3", "Orientation", "Point",
-               "PointOf", "Pose", "Position", "Quaternion", "RelativeWindAt", "Spherical", "Status", "Twist", "TwistOf",
-               "Vec3", "Velocity", "WindAt", "Wrench", "WrenchAt"),
+    "worldc": ("AngularVelocity", "Mat3", "Orientation", "Point", "PointOf", "Pose", "Position", "RelativeWindAt", "Status",
+               "Twist", "TwistOf", "Vec3", "Velocity", "WindAt", "Wrench", "WrenchAt"),
     "worldc::aero": ("LiftingLine", "Section", "Spanwise", "SurfaceSpec"),
     "worldc::wind": tuple(t for m in wind_models.MODELS.values() for t in m.types),
 }
 TYPES = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_TYPE.items() for name in names}
 TYPES.update({"double": "double", "size": "std::size_t"})
+# The type of an input of a coordinate or orientation kind is named after the kind (its registry entry's).
+TYPES.update({kind.name: kind.runtime_type for kinds in (coordinates.KINDS, orientations.KINDS)
+              for kind in kinds.values() if kind.runtime_type})
 
 # Named constants of the runtime: (family, word).
 WORDS = {("aero", "cosine"): "worldc::aero::cosine", ("aero", "uniform"): "worldc::aero::uniform",

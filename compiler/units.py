@@ -23,7 +23,7 @@ UNITS: dict[str, dict[str, float]] = {
 }
 
 # kind -> the name of its SI unit: the one table of SI units. Inputs are in these units, and the columns
-# of describe and run name them (plan's UNIT_OF_KIND and plan_wind's UNIT are subsets of it).
+# of describe and run name them.
 SI_UNIT: dict[str, str] = {"length": "m", "angle": "rad", "velocity": "m/s", "angular_velocity": "rad/s", "time": "s",
            "mass": "kg", "density": "kg/m^3", "force": "N", "moment": "N.m", "circulation": "m^2/s", "lift_slope": "1/rad",
            "dimensionless": "1"}

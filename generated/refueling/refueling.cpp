@@ -18,11 +18,13 @@ const worldc::aero::Section sections_ReceiverTail[] = {
     {{-6.5, 0.0, -0.6}, 1.6, 0.0},
     {{-7.0, 2.4, -0.6}, 1.0, 0.0},
 };
-// aero 'ReceiverAero': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift angle [rad]
+// aero 'ReceiverAero': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift
+// angle [rad]
 worldc::aero::LiftingLine make_aero_ReceiverAero()
 {
     const worldc::aero::SurfaceSpec surfaces[] = {
-        {sections_ReceiverWing, 3, 40, worldc::aero::cosine, 5.7, -0.03490658503988659},  // surface 'ReceiverWing'
+        // surface 'ReceiverWing'
+        {sections_ReceiverWing, 3, 40, worldc::aero::cosine, 5.7, -0.03490658503988659},
         {sections_ReceiverTail, 3, 20, worldc::aero::cosine, 5.0, 0.0},  // surface 'ReceiverTail'
     };
     return worldc::aero::LiftingLine(surfaces, 2, worldc::aero::fixed_wake);
@@ -51,29 +53,39 @@ Inputs::Inputs()
 }
 
 View::View()
-    : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul), aero_ReceiverAero_(make_aero_ReceiverAero())
+    : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul),
+      aero_ReceiverAero_(make_aero_ReceiverAero())
 {
     worldc::to_vec3(worldc::cartesian(-20.1, 8.5, 1.2), p_TankerBody_HoseExit_);
-    worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0), R_TankerBody_TankerWake_);
+    worldc::rotation_from_euler321(worldc::euler321(3.141592653589793, 0.0, 0.0),
+                                   R_TankerBody_TankerWake_);
     worldc::to_vec3(worldc::cartesian(-30.0, 0.0, 0.0), p_TankerBody_TankerWake_);
-    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_HoseExit_, p_TankerWake_HoseExit_);
+    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_,
+                              p_TankerBody_HoseExit_, p_TankerWake_HoseExit_);
     worldc::to_vec3(worldc::cartesian(8.2, 0.6, -1.1), p_ReceiverBody_ProbeTip_);
-    worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0), R_ReceiverBody_ReceiverHDU_);
+    worldc::rotation_from_euler321(worldc::euler321(0.0, 0.17453292519943295, 0.0),
+                                   R_ReceiverBody_ReceiverHDU_);
     worldc::to_vec3(worldc::cartesian(6.0, 0.0, -0.5), p_ReceiverBody_ReceiverHDU_);
     worldc::to_vec3(worldc::cartesian(9.5, 0.0, 0.0), p_ReceiverBody_BowWave_);
     worldc::negate_vector(p_ReceiverBody_BowWave_, p_BowWave_ReceiverBody_);
-    worldc::subtract_vectors(p_ReceiverBody_ProbeTip_, p_ReceiverBody_BowWave_, p_BowWave_ProbeTip_);
+    worldc::subtract_vectors(p_ReceiverBody_ProbeTip_, p_ReceiverBody_BowWave_,
+                             p_BowWave_ProbeTip_);
     worldc::rotation_ecef_from_ned(0.7853981633974483, 0.17488199104983182, R_ECEF_GustOrigin_);
-    worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0), p_ECEF_GustOrigin_);
-    worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0), R_GustOrigin_GustAxes_);
+    worldc::ecef_from_geodetic(worldc::geodetic(0.7853981633974483, 0.17488199104983182, 7600.0),
+                               p_ECEF_GustOrigin_);
+    worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0),
+                                   R_GustOrigin_GustAxes_);
     worldc::compose_rotations(R_ECEF_GustOrigin_, R_GustOrigin_GustAxes_, R_ECEF_GustAxes_);
     wind_VerticalGust_.set(8.0, 106.68, 0.0, worldc::Vec3(0.0, 0.0, -1.0));
 }
 
 probe_in_drogue_type View::probe_in_drogue() const
 {
-    // R_TankerBody_ReceiverBody_: 'ProbeTip' has the axes of 'ReceiverBody' and 'Drogue' has the axes of 'TankerBody'
-    return worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue>(worldc::Position<frame::ProbeTip, frame::Drogue, frame::Drogue>(p_Drogue_ProbeTip_), worldc::Orientation<frame::ProbeTip, frame::Drogue>(R_TankerBody_ReceiverBody_));
+    // R_TankerBody_ReceiverBody_: 'ProbeTip' has the axes of 'ReceiverBody' and 'Drogue' has the
+    // axes of 'TankerBody'
+    return worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue>(
+            worldc::Position<frame::ProbeTip, frame::Drogue, frame::Drogue>(p_Drogue_ProbeTip_),
+            worldc::Orientation<frame::ProbeTip, frame::Drogue>(R_TankerBody_ReceiverBody_));
 }
 
 probe_position_type View::probe_position() const
@@ -84,98 +96,144 @@ probe_position_type View::probe_position() const
 receiver_in_tanker_type View::receiver_in_tanker() const
 {
     // p_TankerBody_ReceiverCarriedNED_: 'ReceiverBody' has the origin of 'ReceiverCarriedNED'
-    return worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(worldc::Position<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(p_TankerBody_ReceiverCarriedNED_), worldc::Orientation<frame::ReceiverBody, frame::TankerBody>(R_TankerBody_ReceiverBody_));
+    return worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(
+            worldc::Position<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(
+                    p_TankerBody_ReceiverCarriedNED_),
+            worldc::Orientation<frame::ReceiverBody, frame::TankerBody>(
+                    R_TankerBody_ReceiverBody_));
 }
 
 drogue_in_hdu_type View::drogue_in_hdu() const
 {
-    return worldc::Position<frame::Drogue, frame::ReceiverHDU, frame::ReceiverHDU>(p_ReceiverHDU_Drogue_);
+    return worldc::Position<frame::Drogue, frame::ReceiverHDU, frame::ReceiverHDU>(
+            p_ReceiverHDU_Drogue_);
 }
 
-hdu_point_wgs84_type View::hdu_point_wgs84(const worldc::Point<frame::ReceiverHDU>& at, worldc::Status& status) const
+hdu_point_wgs84_type View::hdu_point_wgs84(const worldc::Point<frame::ReceiverHDU>& at,
+                                           worldc::Status& status) const
 {
     status.clear();
-    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "hdu_point_wgs84", "at.x", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "hdu_point_wgs84", "at.y", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "hdu_point_wgs84", "at.z", "[-1e9, 1e9] m", status);
+    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "hdu_point_wgs84", "at.x",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "hdu_point_wgs84", "at.y",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "hdu_point_wgs84", "at.z",
+                         "[-1e9, 1e9] m", status);
     if (!status.is_ok()) {
-        return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(worldc::Vec3::Zero());
+        return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(
+                worldc::Vec3::Zero());
     }
-    return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(worldc::transform_point(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, at.xyz()));
+    return worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF>(
+            worldc::transform_point(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, at.xyz()));
 }
 
 wake_attitude_type View::wake_attitude() const
 {
-    return worldc::Orientation<frame::TankerWake, frame::TankerCarriedNED>(R_TankerCarriedNED_TankerWake_);
+    return worldc::Orientation<frame::TankerWake, frame::TankerCarriedNED>(
+            R_TankerCarriedNED_TankerWake_);
 }
 
 closure_velocity_type View::closure_velocity() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, twist_ECEF_Drogue_, p_ECEF_Drogue_, p_ECEF_ProbeTip_);
-    return worldc::Velocity<frame::ProbeTip, frame::Drogue, frame::Drogue>(R_ECEF_TankerBody_.transpose() * t.linear);
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_,
+                                                   twist_ECEF_Drogue_, p_ECEF_Drogue_,
+                                                   p_ECEF_ProbeTip_);
+    return worldc::Velocity<frame::ProbeTip, frame::Drogue, frame::Drogue>(
+            R_ECEF_TankerBody_.transpose() * t.linear);
 }
 
 receiver_rate_type View::receiver_rate() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_);
-    return worldc::AngularVelocity<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(R_ECEF_TankerBody_.transpose() * t.angular);
+    const worldc::Twist t = worldc::relative_twist(
+            twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, twist_ECEF_TankerBody_,
+            p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_);
+    return worldc::AngularVelocity<frame::ReceiverBody, frame::TankerBody, frame::TankerBody>(
+            R_ECEF_TankerBody_.transpose() * t.angular);
 }
 
 probe_twist_type View::probe_twist() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_);
-    return worldc::TwistOf<frame::ProbeTip, frame::TankerBody, frame::ProbeTip, frame::TankerBody>(t.rotated(R_ECEF_TankerBody_.transpose()));
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_,
+                                                   twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_,
+                                                   p_ECEF_ProbeTip_);
+    return worldc::TwistOf<frame::ProbeTip, frame::TankerBody, frame::ProbeTip, frame::TankerBody>(
+            t.rotated(R_ECEF_TankerBody_.transpose()));
 }
 
 tanker_ned_rate_type View::tanker_ned_rate() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_TankerCarriedNED_, p_ECEF_TankerCarriedNED_, worldc::Twist(), worldc::Vec3::Zero(), p_ECEF_TankerCarriedNED_);
-    return worldc::AngularVelocity<frame::TankerCarriedNED, frame::ECEF, frame::TankerCarriedNED>(R_ECEF_TankerCarriedNED_.transpose() * t.angular);
+    const worldc::Twist t = worldc::relative_twist(twist_ECEF_TankerCarriedNED_,
+                                                   p_ECEF_TankerCarriedNED_, worldc::Twist(),
+                                                   worldc::Vec3::Zero(), p_ECEF_TankerCarriedNED_);
+    return worldc::AngularVelocity<frame::TankerCarriedNED, frame::ECEF, frame::TankerCarriedNED>(
+            R_ECEF_TankerCarriedNED_.transpose() * t.angular);
 }
 
-hdu_point_motion_type View::hdu_point_motion(const worldc::Point<frame::ReceiverHDU>& at, worldc::Status& status) const
+hdu_point_motion_type View::hdu_point_motion(const worldc::Point<frame::ReceiverHDU>& at,
+                                             worldc::Status& status) const
 {
     status.clear();
-    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "hdu_point_motion", "at.x", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "hdu_point_motion", "at.y", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "hdu_point_motion", "at.z", "[-1e9, 1e9] m", status);
+    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "hdu_point_motion", "at.x",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "hdu_point_motion", "at.y",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "hdu_point_motion", "at.z",
+                         "[-1e9, 1e9] m", status);
     if (!status.is_ok()) {
-        return worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ReceiverCarriedNED>(worldc::Vec3::Zero());
+        return worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF,
+                                frame::ReceiverCarriedNED>(worldc::Vec3::Zero());
     }
-    const worldc::Twist t = worldc::relative_twist(twist_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, worldc::Twist(), worldc::Vec3::Zero(), R_ECEF_ReceiverHDU_ * at.xyz() + p_ECEF_ReceiverHDU_);
-    return worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ReceiverCarriedNED>(R_ECEF_ReceiverCarriedNED_.transpose() * t.linear);
+    const worldc::Twist t = worldc::relative_twist(
+            twist_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, worldc::Twist(), worldc::Vec3::Zero(),
+            R_ECEF_ReceiverHDU_ * at.xyz() + p_ECEF_ReceiverHDU_);
+    return worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF,
+                            frame::ReceiverCarriedNED>(
+                                    R_ECEF_ReceiverCarriedNED_.transpose() * t.linear);
 }
 
-probe_load_type View::probe_load(const worldc::WrenchAt<frame::ProbeTip, frame::ProbeTip>& wrench, worldc::Status& status) const
+probe_load_type View::probe_load(const worldc::WrenchAt<frame::ProbeTip, frame::ProbeTip>& wrench,
+                                 worldc::Status& status) const
 {
     status.clear();
-    worldc::check_within(wrench.force().x(), -1000000000000.0, 1000000000000.0, "probe_load", "given.force.x", "[-1e12, 1e12] N", status);
-    worldc::check_within(wrench.force().y(), -1000000000000.0, 1000000000000.0, "probe_load", "given.force.y", "[-1e12, 1e12] N", status);
-    worldc::check_within(wrench.force().z(), -1000000000000.0, 1000000000000.0, "probe_load", "given.force.z", "[-1e12, 1e12] N", status);
-    worldc::check_within(wrench.moment().x(), -1000000000000.0, 1000000000000.0, "probe_load", "given.moment.x", "[-1e12, 1e12] N.m", status);
-    worldc::check_within(wrench.moment().y(), -1000000000000.0, 1000000000000.0, "probe_load", "given.moment.y", "[-1e12, 1e12] N.m", status);
-    worldc::check_within(wrench.moment().z(), -1000000000000.0, 1000000000000.0, "probe_load", "given.moment.z", "[-1e12, 1e12] N.m", status);
+    worldc::check_within(wrench.force().x(), -1000000000000.0, 1000000000000.0, "probe_load",
+                         "given.force.x", "[-1e12, 1e12] N", status);
+    worldc::check_within(wrench.force().y(), -1000000000000.0, 1000000000000.0, "probe_load",
+                         "given.force.y", "[-1e12, 1e12] N", status);
+    worldc::check_within(wrench.force().z(), -1000000000000.0, 1000000000000.0, "probe_load",
+                         "given.force.z", "[-1e12, 1e12] N", status);
+    worldc::check_within(wrench.moment().x(), -1000000000000.0, 1000000000000.0, "probe_load",
+                         "given.moment.x", "[-1e12, 1e12] N.m", status);
+    worldc::check_within(wrench.moment().y(), -1000000000000.0, 1000000000000.0, "probe_load",
+                         "given.moment.y", "[-1e12, 1e12] N.m", status);
+    worldc::check_within(wrench.moment().z(), -1000000000000.0, 1000000000000.0, "probe_load",
+                         "given.moment.z", "[-1e12, 1e12] N.m", status);
     if (!status.is_ok()) {
         return worldc::WrenchAt<frame::ReceiverBody, frame::ReceiverBody>(worldc::Wrench());
     }
-    return worldc::WrenchAt<frame::ReceiverBody, frame::ReceiverBody>(wrench.value().moved_by(p_ReceiverBody_ProbeTip_));
+    return worldc::WrenchAt<frame::ReceiverBody, frame::ReceiverBody>(
+            wrench.value().moved_by(p_ReceiverBody_ProbeTip_));
 }
 
 wind_at_probe_type View::wind_at_probe() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
+    // wind 'TankerVortices'
+    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);
     w += wind_ReceiverBowWave_.at(p_BowWave_ProbeTip_);  // wind 'ReceiverBowWave'
-    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
-    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
+    // wind 'Turbulence'
+    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);
+    // wind 'VerticalGust'
+    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
 wind_at_drogue_type View::wind_at_drogue() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  // wind 'TankerVortices'
-    w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(p_BowWave_Drogue_);  // wind 'ReceiverBowWave'
+    // wind 'TankerVortices'
+    w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);
+    // wind 'ReceiverBowWave'
+    w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(p_BowWave_Drogue_);
     w += wind_Turbulence_.at(p_TankerBody_Drogue_);  // wind 'Turbulence'
     w += R_TankerBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_Drogue_);  // wind 'VerticalGust'
     return worldc::WindAt<frame::Drogue, frame::TankerBody>(w);
@@ -184,14 +242,16 @@ wind_at_drogue_type View::wind_at_drogue() const
 wake_at_drogue_type View::wake_at_drogue() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  // wind 'TankerVortices'
+    // wind 'TankerVortices'
+    w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);
     return worldc::WindAt<frame::Drogue, frame::Drogue>(w);
 }
 
 probe_wake_type View::probe_wake() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
+    // wind 'TankerVortices'
+    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
@@ -205,35 +265,48 @@ probe_bow_wave_type View::probe_bow_wave() const
 probe_turbulence_type View::probe_turbulence() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
+    // wind 'Turbulence'
+    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
 probe_gust_type View::probe_gust() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
+    // wind 'VerticalGust'
+    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);
     return worldc::WindAt<frame::ProbeTip, frame::ProbeTip>(w);
 }
 
 probe_airflow_type View::probe_airflow() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);  // wind 'TankerVortices'
+    // wind 'TankerVortices'
+    w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(p_TankerWake_ProbeTip_);
     w += wind_ReceiverBowWave_.at(p_BowWave_ProbeTip_);  // wind 'ReceiverBowWave'
-    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);  // wind 'Turbulence'
-    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);  // wind 'VerticalGust'
-    w -= R_ECEF_ReceiverBody_.transpose() * worldc::relative_twist(twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, worldc::Twist(), worldc::Vec3::Zero(), p_ECEF_ProbeTip_).linear;  // minus the point's velocity relative to 'ECEF'
+    // wind 'Turbulence'
+    w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(p_TankerBody_ProbeTip_);
+    // wind 'VerticalGust'
+    w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(p_GustAxes_ProbeTip_);
+    // minus the point's velocity relative to 'ECEF'
+    w -= R_ECEF_ReceiverBody_.transpose() * worldc::relative_twist(
+            twist_ECEF_ProbeTip_, p_ECEF_ProbeTip_, worldc::Twist(), worldc::Vec3::Zero(),
+            p_ECEF_ProbeTip_).linear;
     return worldc::RelativeWindAt<frame::ProbeTip, frame::ReceiverBody>(w);
 }
 
-void View::hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t count, worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>* winds, worldc::Status& status) const
+void View::hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t count,
+                     worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>* winds,
+                     worldc::Status& status) const
 {
     status.clear();
     for (std::size_t i = 0; i < count; ++i) {
-        worldc::check_within(points[i].x(), -1000000000.0, 1000000000.0, "hose_wind", "points.x", "[-1e9, 1e9] m", status);
-        worldc::check_within(points[i].y(), -1000000000.0, 1000000000.0, "hose_wind", "points.y", "[-1e9, 1e9] m", status);
-        worldc::check_within(points[i].z(), -1000000000.0, 1000000000.0, "hose_wind", "points.z", "[-1e9, 1e9] m", status);
+        worldc::check_within(points[i].x(), -1000000000.0, 1000000000.0, "hose_wind", "points.x",
+                             "[-1e9, 1e9] m", status);
+        worldc::check_within(points[i].y(), -1000000000.0, 1000000000.0, "hose_wind", "points.y",
+                             "[-1e9, 1e9] m", status);
+        worldc::check_within(points[i].z(), -1000000000.0, 1000000000.0, "hose_wind", "points.z",
+                             "[-1e9, 1e9] m", status);
     }
     if (!status.is_ok()) {
         for (std::size_t i = 0; i < count; ++i) {
@@ -243,10 +316,16 @@ void View::hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t c
     }
     for (std::size_t i = 0; i < count; ++i) {
         worldc::Vec3 w = worldc::Vec3::Zero();
-        w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(R_TankerBody_TankerWake_.transpose() * points[i].xyz() + p_TankerWake_HoseExit_);  // wind 'TankerVortices'
-        w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(R_TankerBody_ReceiverBody_.transpose() * points[i].xyz() + p_BowWave_HoseExit_);  // wind 'ReceiverBowWave'
+        // wind 'TankerVortices'
+        w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(
+                R_TankerBody_TankerWake_.transpose() * points[i].xyz() + p_TankerWake_HoseExit_);
+        // wind 'ReceiverBowWave'
+        w += R_TankerBody_ReceiverBody_ * wind_ReceiverBowWave_.at(
+                R_TankerBody_ReceiverBody_.transpose() * points[i].xyz() + p_BowWave_HoseExit_);
         w += wind_Turbulence_.at(p_TankerBody_HoseExit_ + points[i].xyz());  // wind 'Turbulence'
-        w += R_TankerBody_GustAxes_ * wind_VerticalGust_.at(R_TankerBody_GustAxes_.transpose() * points[i].xyz() + p_GustAxes_HoseExit_);  // wind 'VerticalGust'
+        // wind 'VerticalGust'
+        w += R_TankerBody_GustAxes_ * wind_VerticalGust_.at(
+                R_TankerBody_GustAxes_.transpose() * points[i].xyz() + p_GustAxes_HoseExit_);
         winds[i] = worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>(w);
     }
 }
@@ -265,7 +344,8 @@ wing_circulation_type View::wing_circulation() const
 {
     worldc::aero::Spanwise<surface::ReceiverWing, 40> r;
     for (std::size_t i = 0; i < 40; ++i) {
-        r.set(i, aero_ReceiverAero_.strip(i).control_point, aero_ReceiverAero_.full().circulation[i]);
+        r.set(i, aero_ReceiverAero_.strip(i).control_point,
+              aero_ReceiverAero_.full().circulation[i]);
     }
     return r;
 }
@@ -274,7 +354,8 @@ wing_alpha_type View::wing_alpha() const
 {
     worldc::aero::Spanwise<surface::ReceiverWing, 40> r;
     for (std::size_t i = 0; i < 40; ++i) {
-        r.set(i, aero_ReceiverAero_.strip(i).control_point, aero_ReceiverAero_.full().alpha_effective[i]);
+        r.set(i, aero_ReceiverAero_.strip(i).control_point,
+              aero_ReceiverAero_.full().alpha_effective[i]);
     }
     return r;
 }
@@ -283,7 +364,8 @@ tail_circulation_type View::tail_circulation() const
 {
     worldc::aero::Spanwise<surface::ReceiverTail, 20> r;
     for (std::size_t i = 0; i < 20; ++i) {
-        r.set(i, aero_ReceiverAero_.strip(40 + i).control_point, aero_ReceiverAero_.full().circulation[40 + i]);
+        r.set(i, aero_ReceiverAero_.strip(40 + i).control_point,
+              aero_ReceiverAero_.full().circulation[40 + i]);
     }
     return r;
 }
@@ -292,7 +374,8 @@ tail_alpha_type View::tail_alpha() const
 {
     worldc::aero::Spanwise<surface::ReceiverTail, 20> r;
     for (std::size_t i = 0; i < 20; ++i) {
-        r.set(i, aero_ReceiverAero_.strip(40 + i).control_point, aero_ReceiverAero_.full().alpha_effective[40 + i]);
+        r.set(i, aero_ReceiverAero_.strip(40 + i).control_point,
+              aero_ReceiverAero_.full().alpha_effective[40 + i]);
     }
     return r;
 }
@@ -300,77 +383,139 @@ tail_alpha_type View::tail_alpha() const
 void View::step(const Inputs& inputs)
 {
     // frame 'TankerCarriedNED'
-    worldc::ned_frame_at(inputs.TankerCarriedNED.position, p_ECEF_TankerCarriedNED_, R_ECEF_TankerCarriedNED_);  // position, then north, east, down there
+    // position, then north, east, down there
+    worldc::ned_frame_at(inputs.TankerCarriedNED.position, p_ECEF_TankerCarriedNED_,
+                         R_ECEF_TankerCarriedNED_);
     // frame 'TankerBody'
     worldc::rotation_from_euler321(inputs.TankerBody.orientation, R_TankerCarriedNED_TankerBody_);
     // frame 'Drogue'
     worldc::to_vec3(inputs.Drogue.position, p_HoseExit_Drogue_);
     // frame 'ReceiverCarriedNED'
-    worldc::ned_frame_at(inputs.ReceiverCarriedNED.position, p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverCarriedNED_);  // position, then north, east, down there
+    // position, then north, east, down there
+    worldc::ned_frame_at(inputs.ReceiverCarriedNED.position, p_ECEF_ReceiverCarriedNED_,
+                         R_ECEF_ReceiverCarriedNED_);
     // frame 'ReceiverBody'
-    worldc::rotation_from_euler321(inputs.ReceiverBody.orientation, R_ReceiverCarriedNED_ReceiverBody_);
+    worldc::rotation_from_euler321(inputs.ReceiverBody.orientation,
+                                   R_ReceiverCarriedNED_ReceiverBody_);
     // shared compositions
-    worldc::compose_rotations(R_ECEF_TankerCarriedNED_, R_TankerCarriedNED_TankerBody_, R_ECEF_TankerBody_);
-    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_HoseExit_, p_ECEF_HoseExit_);
+    worldc::compose_rotations(R_ECEF_TankerCarriedNED_, R_TankerCarriedNED_TankerBody_,
+                              R_ECEF_TankerBody_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_HoseExit_,
+                              p_ECEF_HoseExit_);
     worldc::add_vectors(p_TankerBody_HoseExit_, p_HoseExit_Drogue_, p_TankerBody_Drogue_);
-    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_Drogue_, p_ECEF_Drogue_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_Drogue_,
+                              p_ECEF_Drogue_);
     worldc::compose_rotations(R_ECEF_TankerBody_, R_TankerBody_TankerWake_, R_ECEF_TankerWake_);
-    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_, p_TankerBody_TankerWake_, p_ECEF_TankerWake_);
-    worldc::compose_rotations(R_TankerCarriedNED_TankerBody_, R_TankerBody_TankerWake_, R_TankerCarriedNED_TankerWake_);
-    worldc::rotate(R_TankerCarriedNED_TankerBody_, p_TankerBody_TankerWake_, p_TankerCarriedNED_TankerWake_);
-    worldc::compose_rotations(R_ECEF_ReceiverCarriedNED_, R_ReceiverCarriedNED_ReceiverBody_, R_ECEF_ReceiverBody_);
-    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ProbeTip_, p_ECEF_ProbeTip_);
-    worldc::compose_rotations(R_ECEF_ReceiverBody_, R_ReceiverBody_ReceiverHDU_, R_ECEF_ReceiverHDU_);
-    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_ReceiverHDU_, p_ECEF_ReceiverHDU_);
-    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_, p_ReceiverBody_BowWave_, p_ECEF_BowWave_);
+    worldc::compose_positions(p_ECEF_TankerCarriedNED_, R_ECEF_TankerBody_,
+                              p_TankerBody_TankerWake_, p_ECEF_TankerWake_);
+    worldc::compose_rotations(R_TankerCarriedNED_TankerBody_, R_TankerBody_TankerWake_,
+                              R_TankerCarriedNED_TankerWake_);
+    worldc::rotate(R_TankerCarriedNED_TankerBody_, p_TankerBody_TankerWake_,
+                   p_TankerCarriedNED_TankerWake_);
+    worldc::compose_rotations(R_ECEF_ReceiverCarriedNED_, R_ReceiverCarriedNED_ReceiverBody_,
+                              R_ECEF_ReceiverBody_);
+    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_,
+                              p_ReceiverBody_ProbeTip_, p_ECEF_ProbeTip_);
+    worldc::compose_rotations(R_ECEF_ReceiverBody_, R_ReceiverBody_ReceiverHDU_,
+                              R_ECEF_ReceiverHDU_);
+    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_,
+                              p_ReceiverBody_ReceiverHDU_, p_ECEF_ReceiverHDU_);
+    worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_,
+                              p_ReceiverBody_BowWave_, p_ECEF_BowWave_);
     // relative poses of the queries
-    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_HoseExit_, p_BowWave_HoseExit_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_HoseExit_, p_GustAxes_HoseExit_);
-    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_, p_TankerBody_Drogue_, p_TankerWake_Drogue_);
-    worldc::relative_position(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, p_ECEF_Drogue_, p_ReceiverHDU_Drogue_);
-    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_Drogue_, p_BowWave_Drogue_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_Drogue_, p_GustAxes_Drogue_);
-    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ReceiverCarriedNED_, p_TankerBody_ReceiverCarriedNED_);
-    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ReceiverCarriedNED_, p_TankerWake_ReceiverCarriedNED_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ReceiverCarriedNED_, p_GustAxes_ReceiverCarriedNED_);
+    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_HoseExit_,
+                              p_BowWave_HoseExit_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_HoseExit_,
+                              p_GustAxes_HoseExit_);
+    worldc::relative_position(R_TankerBody_TankerWake_, p_TankerBody_TankerWake_,
+                              p_TankerBody_Drogue_, p_TankerWake_Drogue_);
+    worldc::relative_position(R_ECEF_ReceiverHDU_, p_ECEF_ReceiverHDU_, p_ECEF_Drogue_,
+                              p_ReceiverHDU_Drogue_);
+    worldc::relative_position(R_ECEF_ReceiverBody_, p_ECEF_BowWave_, p_ECEF_Drogue_,
+                              p_BowWave_Drogue_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_Drogue_,
+                              p_GustAxes_Drogue_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_,
+                              p_ECEF_ReceiverCarriedNED_, p_TankerBody_ReceiverCarriedNED_);
+    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ReceiverCarriedNED_,
+                              p_TankerWake_ReceiverCarriedNED_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ReceiverCarriedNED_,
+                              p_GustAxes_ReceiverCarriedNED_);
     worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverBody_, R_TankerBody_ReceiverBody_);
     worldc::relative_rotation(R_ECEF_TankerWake_, R_ECEF_ReceiverBody_, R_TankerWake_ReceiverBody_);
-    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_, p_TankerBody_ProbeTip_);
-    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_Drogue_, p_ECEF_ProbeTip_, p_Drogue_ProbeTip_);
-    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ProbeTip_, p_TankerWake_ProbeTip_);
-    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ProbeTip_, p_GustAxes_ProbeTip_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_ProbeTip_,
+                              p_TankerBody_ProbeTip_);
+    worldc::relative_position(R_ECEF_TankerBody_, p_ECEF_Drogue_, p_ECEF_ProbeTip_,
+                              p_Drogue_ProbeTip_);
+    worldc::relative_position(R_ECEF_TankerWake_, p_ECEF_TankerWake_, p_ECEF_ProbeTip_,
+                              p_TankerWake_ProbeTip_);
+    worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ProbeTip_,
+                              p_GustAxes_ProbeTip_);
     worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverHDU_, R_TankerBody_ReceiverHDU_);
     worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_GustAxes_, R_TankerBody_GustAxes_);
     worldc::relative_rotation(R_ECEF_ReceiverBody_, R_ECEF_GustAxes_, R_ReceiverBody_GustAxes_);
     // twists along the twist tree
-    twist_ECEF_TankerCarriedNED_ = worldc::Twist(R_ECEF_TankerCarriedNED_ * worldc::transport_rate_ned(inputs.TankerCarriedNED.position.latitude, inputs.TankerCarriedNED.position.height, worldc::to_vec3(inputs.TankerCarriedNED.velocity)), R_ECEF_TankerCarriedNED_ * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
-    twist_ECEF_TankerBody_ = worldc::Twist(R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.angular_velocity), R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity));
-    twist_ECEF_HoseExit_ = worldc::chain_twist(twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_, p_ECEF_HoseExit_, worldc::Twist());
-    twist_ECEF_Drogue_ = worldc::chain_twist(twist_ECEF_HoseExit_, p_ECEF_HoseExit_, p_ECEF_Drogue_, worldc::Twist(worldc::Vec3::Zero(), R_ECEF_TankerBody_ * worldc::to_vec3(inputs.Drogue.velocity)));
-    twist_ECEF_ReceiverBody_ = worldc::Twist(R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.angular_velocity), R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.velocity));
-    twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ProbeTip_, worldc::Twist());
-    twist_ECEF_ReceiverHDU_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverHDU_, worldc::Twist());
-    twist_ECEF_ReceiverAero_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverCarriedNED_, worldc::Twist());
+    twist_ECEF_TankerCarriedNED_ = worldc::Twist(
+            R_ECEF_TankerCarriedNED_ * worldc::transport_rate_ned(
+                    inputs.TankerCarriedNED.position.latitude,
+                    inputs.TankerCarriedNED.position.height,
+                    worldc::to_vec3(inputs.TankerCarriedNED.velocity)),
+            R_ECEF_TankerCarriedNED_ * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
+    twist_ECEF_TankerBody_ = worldc::Twist(
+            R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.angular_velocity),
+            R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity));
+    twist_ECEF_HoseExit_ = worldc::chain_twist(twist_ECEF_TankerBody_, p_ECEF_TankerCarriedNED_,
+                                               p_ECEF_HoseExit_, worldc::Twist());
+    twist_ECEF_Drogue_ = worldc::chain_twist(
+            twist_ECEF_HoseExit_, p_ECEF_HoseExit_, p_ECEF_Drogue_,
+            worldc::Twist(worldc::Vec3::Zero(),
+                          R_ECEF_TankerBody_ * worldc::to_vec3(inputs.Drogue.velocity)));
+    twist_ECEF_ReceiverBody_ = worldc::Twist(
+            R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.angular_velocity),
+            R_ECEF_ReceiverBody_ * worldc::to_vec3(inputs.ReceiverBody.velocity));
+    twist_ECEF_ProbeTip_ = worldc::chain_twist(twist_ECEF_ReceiverBody_, p_ECEF_ReceiverCarriedNED_,
+                                               p_ECEF_ProbeTip_, worldc::Twist());
+    twist_ECEF_ReceiverHDU_ = worldc::chain_twist(twist_ECEF_ReceiverBody_,
+                                                  p_ECEF_ReceiverCarriedNED_, p_ECEF_ReceiverHDU_,
+                                                  worldc::Twist());
+    twist_ECEF_ReceiverAero_ = worldc::chain_twist(twist_ECEF_ReceiverBody_,
+                                                   p_ECEF_ReceiverCarriedNED_,
+                                                   p_ECEF_ReceiverCarriedNED_, worldc::Twist());
     // wind 'TankerVortices'
-    wind_TankerVortices_.set(worldc::wind::initial_circulation(120000.0, worldc::wind::standard_gravity, 0.55, inputs.TankerVortices.airspeed, 39.9), worldc::wind::vortex_spacing(39.9), 1.5);
+    wind_TankerVortices_.set(
+            worldc::wind::initial_circulation(120000.0, worldc::wind::standard_gravity, 0.55,
+                                              inputs.TankerVortices.airspeed, 39.9),
+            worldc::wind::vortex_spacing(39.9), 1.5);
     // wind 'ReceiverBowWave'
     wind_ReceiverBowWave_.set(0.8, inputs.ReceiverBowWave.airspeed);
     // wind 'Turbulence'
     const worldc::Vec3 sigma_Turbulence = worldc::Vec3(1.0, 1.0, 0.7);
     const worldc::Vec3 scale_Turbulence = worldc::Vec3(533.4, 533.4, 533.4);
-    const worldc::wind::DrydenIntensity intensity_Turbulence = {sigma_Turbulence.x(), sigma_Turbulence.y(), sigma_Turbulence.z(), scale_Turbulence.x(), scale_Turbulence.y(), scale_Turbulence.z()};
-    wind_Turbulence_.step(inputs.Turbulence.time_step, inputs.Turbulence.airspeed, intensity_Turbulence);
-    // aero 'ReceiverAero': the wind at each control point, then the lifting line in the full and the mean flow
+    const worldc::wind::DrydenIntensity intensity_Turbulence = {
+            sigma_Turbulence.x(), sigma_Turbulence.y(), sigma_Turbulence.z(), scale_Turbulence.x(),
+            scale_Turbulence.y(), scale_Turbulence.z()};
+    wind_Turbulence_.step(inputs.Turbulence.time_step, inputs.Turbulence.airspeed,
+                          intensity_Turbulence);
+    // aero 'ReceiverAero': the wind at each control point, then the lifting line in the full and
+    // the mean flow
     for (std::size_t i = 0; i < 60; ++i) {
         const worldc::Vec3& p = aero_ReceiverAero_.strip(i).control_point;
         worldc::Vec3 w = worldc::Vec3::Zero();
-        w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(R_TankerWake_ReceiverBody_ * p + p_TankerWake_ReceiverCarriedNED_);  // wind 'TankerVortices'
+        // wind 'TankerVortices'
+        w += R_TankerWake_ReceiverBody_.transpose() * wind_TankerVortices_.at(
+                R_TankerWake_ReceiverBody_ * p + p_TankerWake_ReceiverCarriedNED_);
         w += wind_ReceiverBowWave_.at(p_BowWave_ReceiverBody_ + p);  // wind 'ReceiverBowWave'
-        w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(R_TankerBody_ReceiverBody_ * p + p_TankerBody_ReceiverCarriedNED_);  // wind 'Turbulence'
-        w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(R_ReceiverBody_GustAxes_.transpose() * p + p_GustAxes_ReceiverCarriedNED_);  // wind 'VerticalGust'
+        // wind 'Turbulence'
+        w += R_TankerBody_ReceiverBody_.transpose() * wind_Turbulence_.at(
+                R_TankerBody_ReceiverBody_ * p + p_TankerBody_ReceiverCarriedNED_);
+        // wind 'VerticalGust'
+        w += R_ReceiverBody_GustAxes_ * wind_VerticalGust_.at(
+                R_ReceiverBody_GustAxes_.transpose() * p + p_GustAxes_ReceiverCarriedNED_);
         aero_wind_ReceiverAero_[i] = w;
     }
-    aero_ReceiverAero_.step(aero_wind_ReceiverAero_, twist_ECEF_ReceiverAero_.rotated(R_ECEF_ReceiverBody_.transpose()), 0.55);
+    aero_ReceiverAero_.step(aero_wind_ReceiverAero_,
+                            twist_ECEF_ReceiverAero_.rotated(R_ECEF_ReceiverBody_.transpose()),
+                            0.55);
 }
 
 World::World()
@@ -381,46 +526,86 @@ World::World()
 const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
 {
     status.clear();
-    worldc::check_latitude(inputs.TankerCarriedNED.position.latitude, "TankerCarriedNED", "position.latitude", status);
-    worldc::check_within(inputs.TankerCarriedNED.position.longitude, -1000000.0, 1000000.0, "TankerCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.TankerCarriedNED.position.height, -1000000.0, 1000000000.0, "TankerCarriedNED", "position.height", "[-1e6, 1e9] m", status);
-    worldc::check_within(inputs.TankerCarriedNED.velocity.x, -100000.0, 100000.0, "TankerCarriedNED", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerCarriedNED.velocity.y, -100000.0, 100000.0, "TankerCarriedNED", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerCarriedNED.velocity.z, -100000.0, 100000.0, "TankerCarriedNED", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerBody.orientation.yaw, -1000000.0, 1000000.0, "TankerBody", "orientation.yaw", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.TankerBody.orientation.pitch, -1000000.0, 1000000.0, "TankerBody", "orientation.pitch", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.TankerBody.orientation.roll, -1000000.0, 1000000.0, "TankerBody", "orientation.roll", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.TankerBody.velocity.x, -100000.0, 100000.0, "TankerBody", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerBody.velocity.y, -100000.0, 100000.0, "TankerBody", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerBody.velocity.z, -100000.0, 100000.0, "TankerBody", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerBody.angular_velocity.x, -1000.0, 1000.0, "TankerBody", "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.TankerBody.angular_velocity.y, -1000.0, 1000.0, "TankerBody", "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.TankerBody.angular_velocity.z, -1000.0, 1000.0, "TankerBody", "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.Drogue.position.x, -1000000000.0, 1000000000.0, "Drogue", "position.x", "[-1e9, 1e9] m", status);
-    worldc::check_within(inputs.Drogue.position.y, -1000000000.0, 1000000000.0, "Drogue", "position.y", "[-1e9, 1e9] m", status);
-    worldc::check_within(inputs.Drogue.position.z, -1000000000.0, 1000000000.0, "Drogue", "position.z", "[-1e9, 1e9] m", status);
-    worldc::check_within(inputs.Drogue.velocity.x, -100000.0, 100000.0, "Drogue", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Drogue.velocity.y, -100000.0, 100000.0, "Drogue", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Drogue.velocity.z, -100000.0, 100000.0, "Drogue", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_latitude(inputs.ReceiverCarriedNED.position.latitude, "ReceiverCarriedNED", "position.latitude", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.position.longitude, -1000000.0, 1000000.0, "ReceiverCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.position.height, -1000000.0, 1000000000.0, "ReceiverCarriedNED", "position.height", "[-1e6, 1e9] m", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.velocity.x, -100000.0, 100000.0, "ReceiverCarriedNED", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.velocity.y, -100000.0, 100000.0, "ReceiverCarriedNED", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.velocity.z, -100000.0, 100000.0, "ReceiverCarriedNED", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverBody.orientation.yaw, -1000000.0, 1000000.0, "ReceiverBody", "orientation.yaw", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.ReceiverBody.orientation.pitch, -1000000.0, 1000000.0, "ReceiverBody", "orientation.pitch", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.ReceiverBody.orientation.roll, -1000000.0, 1000000.0, "ReceiverBody", "orientation.roll", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.ReceiverBody.velocity.x, -100000.0, 100000.0, "ReceiverBody", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverBody.velocity.y, -100000.0, 100000.0, "ReceiverBody", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverBody.velocity.z, -100000.0, 100000.0, "ReceiverBody", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverBody.angular_velocity.x, -1000.0, 1000.0, "ReceiverBody", "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.ReceiverBody.angular_velocity.y, -1000.0, 1000.0, "ReceiverBody", "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.ReceiverBody.angular_velocity.z, -1000.0, 1000.0, "ReceiverBody", "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.TankerVortices.airspeed, 1.0, 100000.0, "TankerVortices", "airspeed", "[1, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverBowWave.airspeed, 0.0, 100000.0, "ReceiverBowWave", "airspeed", "[0, 1e5] m/s", status);
-    worldc::check_within(inputs.Turbulence.time_step, 0.0, 1000000.0, "Turbulence", "time_step", "[0, 1e6] s", status);
-    worldc::check_within(inputs.Turbulence.airspeed, 0.0, 100000.0, "Turbulence", "airspeed", "[0, 1e5] m/s", status);
+    worldc::check_latitude(inputs.TankerCarriedNED.position.latitude, "TankerCarriedNED",
+                           "position.latitude", status);
+    worldc::check_within(inputs.TankerCarriedNED.position.longitude, -1000000.0, 1000000.0,
+                         "TankerCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.TankerCarriedNED.position.height, -1000000.0, 1000000000.0,
+                         "TankerCarriedNED", "position.height", "[-1e6, 1e9] m", status);
+    worldc::check_within(inputs.TankerCarriedNED.velocity.x, -100000.0, 100000.0,
+                         "TankerCarriedNED", "velocity.x", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.TankerCarriedNED.velocity.y, -100000.0, 100000.0,
+                         "TankerCarriedNED", "velocity.y", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.TankerCarriedNED.velocity.z, -100000.0, 100000.0,
+                         "TankerCarriedNED", "velocity.z", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.TankerBody.orientation.yaw, -1000000.0, 1000000.0, "TankerBody",
+                         "orientation.yaw", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.TankerBody.orientation.pitch, -1000000.0, 1000000.0, "TankerBody",
+                         "orientation.pitch", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.TankerBody.orientation.roll, -1000000.0, 1000000.0, "TankerBody",
+                         "orientation.roll", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.TankerBody.velocity.x, -100000.0, 100000.0, "TankerBody",
+                         "velocity.x", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.TankerBody.velocity.y, -100000.0, 100000.0, "TankerBody",
+                         "velocity.y", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.TankerBody.velocity.z, -100000.0, 100000.0, "TankerBody",
+                         "velocity.z", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.TankerBody.angular_velocity.x, -1000.0, 1000.0, "TankerBody",
+                         "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.TankerBody.angular_velocity.y, -1000.0, 1000.0, "TankerBody",
+                         "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.TankerBody.angular_velocity.z, -1000.0, 1000.0, "TankerBody",
+                         "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.Drogue.position.x, -1000000000.0, 1000000000.0, "Drogue",
+                         "position.x", "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Drogue.position.y, -1000000000.0, 1000000000.0, "Drogue",
+                         "position.y", "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Drogue.position.z, -1000000000.0, 1000000000.0, "Drogue",
+                         "position.z", "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Drogue.velocity.x, -100000.0, 100000.0, "Drogue", "velocity.x",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Drogue.velocity.y, -100000.0, 100000.0, "Drogue", "velocity.y",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Drogue.velocity.z, -100000.0, 100000.0, "Drogue", "velocity.z",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_latitude(inputs.ReceiverCarriedNED.position.latitude, "ReceiverCarriedNED",
+                           "position.latitude", status);
+    worldc::check_within(inputs.ReceiverCarriedNED.position.longitude, -1000000.0, 1000000.0,
+                         "ReceiverCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.ReceiverCarriedNED.position.height, -1000000.0, 1000000000.0,
+                         "ReceiverCarriedNED", "position.height", "[-1e6, 1e9] m", status);
+    worldc::check_within(inputs.ReceiverCarriedNED.velocity.x, -100000.0, 100000.0,
+                         "ReceiverCarriedNED", "velocity.x", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverCarriedNED.velocity.y, -100000.0, 100000.0,
+                         "ReceiverCarriedNED", "velocity.y", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverCarriedNED.velocity.z, -100000.0, 100000.0,
+                         "ReceiverCarriedNED", "velocity.z", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverBody.orientation.yaw, -1000000.0, 1000000.0, "ReceiverBody",
+                         "orientation.yaw", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.ReceiverBody.orientation.pitch, -1000000.0, 1000000.0,
+                         "ReceiverBody", "orientation.pitch", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.ReceiverBody.orientation.roll, -1000000.0, 1000000.0,
+                         "ReceiverBody", "orientation.roll", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.ReceiverBody.velocity.x, -100000.0, 100000.0, "ReceiverBody",
+                         "velocity.x", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverBody.velocity.y, -100000.0, 100000.0, "ReceiverBody",
+                         "velocity.y", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverBody.velocity.z, -100000.0, 100000.0, "ReceiverBody",
+                         "velocity.z", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverBody.angular_velocity.x, -1000.0, 1000.0, "ReceiverBody",
+                         "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.ReceiverBody.angular_velocity.y, -1000.0, 1000.0, "ReceiverBody",
+                         "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.ReceiverBody.angular_velocity.z, -1000.0, 1000.0, "ReceiverBody",
+                         "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.TankerVortices.airspeed, 1.0, 100000.0, "TankerVortices",
+                         "airspeed", "[1, 1e5] m/s", status);
+    worldc::check_within(inputs.ReceiverBowWave.airspeed, 0.0, 100000.0, "ReceiverBowWave",
+                         "airspeed", "[0, 1e5] m/s", status);
+    worldc::check_within(inputs.Turbulence.time_step, 0.0, 1000000.0, "Turbulence", "time_step",
+                         "[0, 1e6] s", status);
+    worldc::check_within(inputs.Turbulence.airspeed, 0.0, 100000.0, "Turbulence", "airspeed",
+                         "[0, 1e5] m/s", status);
     if (status.is_ok()) {
         view_.step(inputs);
     }

@@ -39,7 +39,8 @@ struct TankerWake {};  // fixed relative to 'TankerBody': position cartesian, or
 struct ReceiverCarriedNED {};  // moving relative to 'ECEF': position wgs84 input, orientation ned
 struct ReceiverBody {};  // moving relative to 'ReceiverCarriedNED': orientation euler321 input
 struct ProbeTip {};  // fixed relative to 'ReceiverBody': position cartesian
-struct ReceiverHDU {};  // fixed relative to 'ReceiverBody': position cartesian, orientation euler321
+// fixed relative to 'ReceiverBody': position cartesian, orientation euler321
+struct ReceiverHDU {};
 struct BowWave {};  // fixed relative to 'ReceiverBody': position cartesian
 struct ReceiverAero {};  // aero element, fixed relative to 'ReceiverBody'
 struct GustOrigin {};  // fixed relative to 'ECEF': position wgs84, orientation ned
@@ -65,26 +66,32 @@ namespace refueling {
 // ---- Inputs of one step: SI units, angles in radians. Default: zeros, identity quaternions.
 namespace inputs {
 struct TankerCarriedNED {
-    worldc::Geodetic position;  // of O_TankerCarriedNED relative to ECEF: latitude [rad], longitude [rad], height [m]
-    worldc::Cartesian velocity;  // of O_TankerCarriedNED relative to ECEF, in TankerCarriedNED axes [m/s]
+    // of O_TankerCarriedNED relative to ECEF: latitude [rad], longitude [rad], height [m]
+    worldc::Geodetic position;
+    // of O_TankerCarriedNED relative to ECEF, in TankerCarriedNED axes [m/s]
+    worldc::Cartesian velocity;
 };
 struct TankerBody {
     worldc::Euler321 orientation;  // of TankerBody relative to TankerCarriedNED (euler321)
     worldc::Cartesian velocity;  // of O_TankerBody relative to ECEF, in TankerBody axes [m/s]
-    worldc::Cartesian angular_velocity;  // of TankerBody relative to ECEF, in TankerBody axes [rad/s]
+    // of TankerBody relative to ECEF, in TankerBody axes [rad/s]
+    worldc::Cartesian angular_velocity;
 };
 struct Drogue {
     worldc::Cartesian position;  // of O_Drogue relative to HoseExit: x [m], y [m], z [m]
     worldc::Cartesian velocity;  // of O_Drogue relative to HoseExit, in HoseExit axes [m/s]
 };
 struct ReceiverCarriedNED {
-    worldc::Geodetic position;  // of O_ReceiverCarriedNED relative to ECEF: latitude [rad], longitude [rad], height [m]
-    worldc::Cartesian velocity;  // of O_ReceiverCarriedNED relative to ECEF, in ReceiverCarriedNED axes [m/s]
+    // of O_ReceiverCarriedNED relative to ECEF: latitude [rad], longitude [rad], height [m]
+    worldc::Geodetic position;
+    // of O_ReceiverCarriedNED relative to ECEF, in ReceiverCarriedNED axes [m/s]
+    worldc::Cartesian velocity;
 };
 struct ReceiverBody {
     worldc::Euler321 orientation;  // of ReceiverBody relative to ReceiverCarriedNED (euler321)
     worldc::Cartesian velocity;  // of O_ReceiverBody relative to ECEF, in ReceiverBody axes [m/s]
-    worldc::Cartesian angular_velocity;  // of ReceiverBody relative to ECEF, in ReceiverBody axes [rad/s]
+    // of ReceiverBody relative to ECEF, in ReceiverBody axes [rad/s]
+    worldc::Cartesian angular_velocity;
 };
 struct TankerVortices {
     double airspeed;  // true airspeed V [m/s]
@@ -113,15 +120,21 @@ struct Inputs {
 // ---- Query results.
 typedef worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue> probe_in_drogue_type;
 typedef worldc::Position<frame::ProbeTip, frame::ECEF, frame::ECEF> probe_position_type;
-typedef worldc::Pose<frame::ReceiverBody, frame::TankerBody, frame::TankerBody> receiver_in_tanker_type;
+typedef worldc::Pose<frame::ReceiverBody, frame::TankerBody,
+                     frame::TankerBody> receiver_in_tanker_type;
 typedef worldc::Position<frame::Drogue, frame::ReceiverHDU, frame::ReceiverHDU> drogue_in_hdu_type;
-typedef worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ECEF> hdu_point_wgs84_type;
+typedef worldc::Position<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF,
+                         frame::ECEF> hdu_point_wgs84_type;
 typedef worldc::Orientation<frame::TankerWake, frame::TankerCarriedNED> wake_attitude_type;
 typedef worldc::Velocity<frame::ProbeTip, frame::Drogue, frame::Drogue> closure_velocity_type;
-typedef worldc::AngularVelocity<frame::ReceiverBody, frame::TankerBody, frame::TankerBody> receiver_rate_type;
-typedef worldc::TwistOf<frame::ProbeTip, frame::TankerBody, frame::ProbeTip, frame::TankerBody> probe_twist_type;
-typedef worldc::AngularVelocity<frame::TankerCarriedNED, frame::ECEF, frame::TankerCarriedNED> tanker_ned_rate_type;
-typedef worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF, frame::ReceiverCarriedNED> hdu_point_motion_type;
+typedef worldc::AngularVelocity<frame::ReceiverBody, frame::TankerBody,
+                                frame::TankerBody> receiver_rate_type;
+typedef worldc::TwistOf<frame::ProbeTip, frame::TankerBody, frame::ProbeTip,
+                        frame::TankerBody> probe_twist_type;
+typedef worldc::AngularVelocity<frame::TankerCarriedNED, frame::ECEF,
+                                frame::TankerCarriedNED> tanker_ned_rate_type;
+typedef worldc::Velocity<worldc::PointOf<frame::ReceiverHDU>, frame::ECEF,
+                         frame::ReceiverCarriedNED> hdu_point_motion_type;
 typedef worldc::WrenchAt<frame::ReceiverBody, frame::ReceiverBody> probe_load_type;
 typedef worldc::WindAt<frame::ProbeTip, frame::ProbeTip> wind_at_probe_type;
 typedef worldc::WindAt<frame::Drogue, frame::TankerBody> wind_at_drogue_type;
@@ -148,29 +161,40 @@ public:
     probe_in_drogue_type probe_in_drogue() const;
     // query 'probe_position': position of O_ProbeTip relative to O_ECEF, in ECEF axes
     probe_position_type probe_position() const;
-    // query 'receiver_in_tanker': pose of ReceiverBody relative to TankerBody, position in TankerBody axes
+    // query 'receiver_in_tanker': pose of ReceiverBody relative to TankerBody, position in
+    // TankerBody axes
     receiver_in_tanker_type receiver_in_tanker() const;
     // query 'drogue_in_hdu': position of O_Drogue relative to O_ReceiverHDU, in ReceiverHDU axes
     drogue_in_hdu_type drogue_in_hdu() const;
-    // query 'hdu_point_wgs84': position of a point given in ReceiverHDU coordinates (cartesian), relative to O_ECEF, in ECEF axes
+    // query 'hdu_point_wgs84': position of a point given in ReceiverHDU coordinates (cartesian),
+    // relative to O_ECEF, in ECEF axes
     // Clears `status`; an argument outside its domain is recorded there and gives zero.
-    hdu_point_wgs84_type hdu_point_wgs84(const worldc::Point<frame::ReceiverHDU>& at, worldc::Status& status) const;
+    hdu_point_wgs84_type hdu_point_wgs84(const worldc::Point<frame::ReceiverHDU>& at,
+                                         worldc::Status& status) const;
     // query 'wake_attitude': orientation of TankerWake relative to TankerCarriedNED
     wake_attitude_type wake_attitude() const;
-    // query 'closure_velocity': velocity of O_ProbeTip, as a point of ProbeTip, relative to Drogue, in Drogue axes
+    // query 'closure_velocity': velocity of O_ProbeTip, as a point of ProbeTip, relative to Drogue,
+    // in Drogue axes
     closure_velocity_type closure_velocity() const;
-    // query 'receiver_rate': angular velocity of ReceiverBody relative to TankerBody, in TankerBody axes
+    // query 'receiver_rate': angular velocity of ReceiverBody relative to TankerBody, in TankerBody
+    // axes
     receiver_rate_type receiver_rate() const;
-    // query 'probe_twist': twist of ProbeTip relative to TankerBody at O_ProbeTip, in TankerBody axes
+    // query 'probe_twist': twist of ProbeTip relative to TankerBody at O_ProbeTip, in TankerBody
+    // axes
     probe_twist_type probe_twist() const;
-    // query 'tanker_ned_rate': angular velocity of TankerCarriedNED relative to ECEF, in TankerCarriedNED axes
+    // query 'tanker_ned_rate': angular velocity of TankerCarriedNED relative to ECEF, in
+    // TankerCarriedNED axes
     tanker_ned_rate_type tanker_ned_rate() const;
-    // query 'hdu_point_motion': velocity of a point given in ReceiverHDU coordinates, as a point of ReceiverHDU, relative to ECEF, in ReceiverCarriedNED axes
+    // query 'hdu_point_motion': velocity of a point given in ReceiverHDU coordinates, as a point of
+    // ReceiverHDU, relative to ECEF, in ReceiverCarriedNED axes
     // Clears `status`; an argument outside its domain is recorded there and gives zero.
-    hdu_point_motion_type hdu_point_motion(const worldc::Point<frame::ReceiverHDU>& at, worldc::Status& status) const;
-    // query 'probe_load': a wrench given at O_ProbeTip in ProbeTip axes, moved to O_ReceiverBody, in ReceiverBody axes
+    hdu_point_motion_type hdu_point_motion(const worldc::Point<frame::ReceiverHDU>& at,
+                                           worldc::Status& status) const;
+    // query 'probe_load': a wrench given at O_ProbeTip in ProbeTip axes, moved to O_ReceiverBody,
+    // in ReceiverBody axes
     // Clears `status`; an argument outside its domain is recorded there and gives zero.
-    probe_load_type probe_load(const worldc::WrenchAt<frame::ProbeTip, frame::ProbeTip>& wrench, worldc::Status& status) const;
+    probe_load_type probe_load(const worldc::WrenchAt<frame::ProbeTip, frame::ProbeTip>& wrench,
+                               worldc::Status& status) const;
     // query 'wind_at_probe': wind at O_ProbeTip, in ProbeTip axes
     wind_at_probe_type wind_at_probe() const;
     // query 'wind_at_drogue': wind at O_Drogue, in TankerBody axes
@@ -189,18 +213,26 @@ public:
     probe_airflow_type probe_airflow() const;
     // query 'hose_wind': wind at points given in HoseExit coordinates, in HoseExit axes
     // Clears `status`; an argument outside its domain is recorded there and gives zero.
-    void hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t count, worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>* winds, worldc::Status& status) const;
-    // query 'receiver_delta': wrench of the full flow minus that of the mean flow on aero element 'ReceiverAero', at O_ReceiverAero, in ReceiverBody axes
+    void hose_wind(const worldc::Point<frame::HoseExit>* points, std::size_t count,
+                   worldc::WindAt<worldc::PointOf<frame::HoseExit>, frame::HoseExit>* winds,
+                   worldc::Status& status) const;
+    // query 'receiver_delta': wrench of the full flow minus that of the mean flow on aero element
+    // 'ReceiverAero', at O_ReceiverAero, in ReceiverBody axes
     receiver_delta_type receiver_delta() const;
-    // query 'receiver_mean_wind': mean wind over the strips of aero element 'ReceiverAero' (strip-area weighted), in ReceiverBody axes
+    // query 'receiver_mean_wind': mean wind over the strips of aero element 'ReceiverAero'
+    // (strip-area weighted), in ReceiverBody axes
     receiver_mean_wind_type receiver_mean_wind() const;
-    // query 'wing_circulation': circulation of each strip of surface 'ReceiverWing' in the full flow, from its first section to its last
+    // query 'wing_circulation': circulation of each strip of surface 'ReceiverWing' in the full
+    // flow, from its first section to its last
     wing_circulation_type wing_circulation() const;
-    // query 'wing_alpha': effective angle of attack of each strip of surface 'ReceiverWing' in the full flow, from its first section to its last
+    // query 'wing_alpha': effective angle of attack of each strip of surface 'ReceiverWing' in the
+    // full flow, from its first section to its last
     wing_alpha_type wing_alpha() const;
-    // query 'tail_circulation': circulation of each strip of surface 'ReceiverTail' in the full flow, from its first section to its last
+    // query 'tail_circulation': circulation of each strip of surface 'ReceiverTail' in the full
+    // flow, from its first section to its last
     tail_circulation_type tail_circulation() const;
-    // query 'tail_alpha': effective angle of attack of each strip of surface 'ReceiverTail' in the full flow, from its first section to its last
+    // query 'tail_alpha': effective angle of attack of each strip of surface 'ReceiverTail' in the
+    // full flow, from its first section to its last
     tail_alpha_type tail_alpha() const;
 
 private:
@@ -209,39 +241,64 @@ private:
     void step(const Inputs& inputs);  // all updates, parents first; inputs already validated
 
     // Constant poses, folded once at construction.
-    worldc::Vec3 p_TankerBody_HoseExit_;  // position of O_HoseExit relative to O_TankerBody, in TankerBody axes (constant)
-    worldc::Mat3 R_TankerBody_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerBody' (constant)
-    worldc::Vec3 p_TankerBody_TankerWake_;  // position of O_TankerWake relative to O_TankerBody, in TankerBody axes (constant)
-    worldc::Vec3 p_TankerWake_HoseExit_;  // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through 'TankerBody' (constant)
-    worldc::Vec3 p_ReceiverBody_ProbeTip_;  // position of O_ProbeTip relative to O_ReceiverBody, in ReceiverBody axes (constant)
-    worldc::Mat3 R_ReceiverBody_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ReceiverBody' (constant)
-    worldc::Vec3 p_ReceiverBody_ReceiverHDU_;  // position of O_ReceiverHDU relative to O_ReceiverBody, in ReceiverBody axes (constant)
-    worldc::Vec3 p_ReceiverBody_BowWave_;  // position of O_BowWave relative to O_ReceiverBody, in ReceiverBody axes (constant)
-    worldc::Vec3 p_BowWave_ReceiverBody_;  // position of O_ReceiverBody relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
-    worldc::Vec3 p_BowWave_ProbeTip_;  // position of O_ProbeTip relative to O_BowWave, in BowWave axes, through 'ReceiverBody' (constant)
+    // position of O_HoseExit relative to O_TankerBody, in TankerBody axes (constant)
+    worldc::Vec3 p_TankerBody_HoseExit_;
+    // orientation of 'TankerWake' relative to 'TankerBody' (constant)
+    worldc::Mat3 R_TankerBody_TankerWake_;
+    // position of O_TankerWake relative to O_TankerBody, in TankerBody axes (constant)
+    worldc::Vec3 p_TankerBody_TankerWake_;
+    // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
+    // (constant)
+    worldc::Vec3 p_TankerWake_HoseExit_;
+    // position of O_ProbeTip relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Vec3 p_ReceiverBody_ProbeTip_;
+    // orientation of 'ReceiverHDU' relative to 'ReceiverBody' (constant)
+    worldc::Mat3 R_ReceiverBody_ReceiverHDU_;
+    // position of O_ReceiverHDU relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Vec3 p_ReceiverBody_ReceiverHDU_;
+    // position of O_BowWave relative to O_ReceiverBody, in ReceiverBody axes (constant)
+    worldc::Vec3 p_ReceiverBody_BowWave_;
+    // position of O_ReceiverBody relative to O_BowWave, in BowWave axes, through 'ReceiverBody'
+    // (constant)
+    worldc::Vec3 p_BowWave_ReceiverBody_;
+    // position of O_ProbeTip relative to O_BowWave, in BowWave axes, through 'ReceiverBody'
+    // (constant)
+    worldc::Vec3 p_BowWave_ProbeTip_;
     worldc::Mat3 R_ECEF_GustOrigin_;  // orientation of 'GustOrigin' relative to 'ECEF' (constant)
-    worldc::Vec3 p_ECEF_GustOrigin_;  // position of O_GustOrigin relative to O_ECEF, in ECEF axes (constant)
-    worldc::Mat3 R_GustOrigin_GustAxes_;  // orientation of 'GustAxes' relative to 'GustOrigin' (constant)
+    // position of O_GustOrigin relative to O_ECEF, in ECEF axes (constant)
+    worldc::Vec3 p_ECEF_GustOrigin_;
+    // orientation of 'GustAxes' relative to 'GustOrigin' (constant)
+    worldc::Mat3 R_GustOrigin_GustAxes_;
     worldc::Mat3 R_ECEF_GustAxes_;  // orientation of 'GustAxes' relative to 'ECEF' (constant)
 
     // Moving edges, one per moving frame.
-    worldc::Vec3 p_ECEF_TankerCarriedNED_;  // position of O_TankerCarriedNED relative to O_ECEF, in ECEF axes, updated each step
-    worldc::Mat3 R_ECEF_TankerCarriedNED_;  // orientation of 'TankerCarriedNED' relative to 'ECEF', updated each step
-    worldc::Mat3 R_TankerCarriedNED_TankerBody_;  // orientation of 'TankerBody' relative to 'TankerCarriedNED', updated each step
-    worldc::Vec3 p_HoseExit_Drogue_;  // position of O_Drogue relative to O_HoseExit, in HoseExit axes, updated each step
-    worldc::Vec3 p_ECEF_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_ECEF, in ECEF axes, updated each step
-    worldc::Mat3 R_ECEF_ReceiverCarriedNED_;  // orientation of 'ReceiverCarriedNED' relative to 'ECEF', updated each step
-    worldc::Mat3 R_ReceiverCarriedNED_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'ReceiverCarriedNED', updated each step
+    // position of O_TankerCarriedNED relative to O_ECEF, in ECEF axes, updated each step
+    worldc::Vec3 p_ECEF_TankerCarriedNED_;
+    // orientation of 'TankerCarriedNED' relative to 'ECEF', updated each step
+    worldc::Mat3 R_ECEF_TankerCarriedNED_;
+    // orientation of 'TankerBody' relative to 'TankerCarriedNED', updated each step
+    worldc::Mat3 R_TankerCarriedNED_TankerBody_;
+    // position of O_Drogue relative to O_HoseExit, in HoseExit axes, updated each step
+    worldc::Vec3 p_HoseExit_Drogue_;
+    // position of O_ReceiverCarriedNED relative to O_ECEF, in ECEF axes, updated each step
+    worldc::Vec3 p_ECEF_ReceiverCarriedNED_;
+    // orientation of 'ReceiverCarriedNED' relative to 'ECEF', updated each step
+    worldc::Mat3 R_ECEF_ReceiverCarriedNED_;
+    // orientation of 'ReceiverBody' relative to 'ReceiverCarriedNED', updated each step
+    worldc::Mat3 R_ReceiverCarriedNED_ReceiverBody_;
 
     // Compositions shared by the queries, each computed once per step.
     worldc::Mat3 R_ECEF_TankerBody_;  // orientation of 'TankerBody' relative to 'ECEF'
     worldc::Vec3 p_ECEF_HoseExit_;  // position of O_HoseExit relative to O_ECEF, in ECEF axes
-    worldc::Vec3 p_TankerBody_Drogue_;  // position of O_Drogue relative to O_TankerBody, in TankerBody axes
+    // position of O_Drogue relative to O_TankerBody, in TankerBody axes
+    worldc::Vec3 p_TankerBody_Drogue_;
     worldc::Vec3 p_ECEF_Drogue_;  // position of O_Drogue relative to O_ECEF, in ECEF axes
     worldc::Mat3 R_ECEF_TankerWake_;  // orientation of 'TankerWake' relative to 'ECEF'
     worldc::Vec3 p_ECEF_TankerWake_;  // position of O_TankerWake relative to O_ECEF, in ECEF axes
-    worldc::Mat3 R_TankerCarriedNED_TankerWake_;  // orientation of 'TankerWake' relative to 'TankerCarriedNED'
-    worldc::Vec3 p_TankerCarriedNED_TankerWake_;  // position of O_TankerWake relative to O_TankerCarriedNED, in TankerCarriedNED axes
+    // orientation of 'TankerWake' relative to 'TankerCarriedNED'
+    worldc::Mat3 R_TankerCarriedNED_TankerWake_;
+    // position of O_TankerWake relative to O_TankerCarriedNED, in TankerCarriedNED axes
+    worldc::Vec3 p_TankerCarriedNED_TankerWake_;
     worldc::Mat3 R_ECEF_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'ECEF'
     worldc::Vec3 p_ECEF_ProbeTip_;  // position of O_ProbeTip relative to O_ECEF, in ECEF axes
     worldc::Mat3 R_ECEF_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ECEF'
@@ -249,44 +306,72 @@ private:
     worldc::Vec3 p_ECEF_BowWave_;  // position of O_BowWave relative to O_ECEF, in ECEF axes
 
     // Relative poses of the queries.
-    worldc::Vec3 p_BowWave_HoseExit_;  // position of O_HoseExit relative to O_BowWave, in BowWave axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_HoseExit_;  // position of O_HoseExit relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Vec3 p_TankerWake_Drogue_;  // position of O_Drogue relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
-    worldc::Vec3 p_ReceiverHDU_Drogue_;  // position of O_Drogue relative to O_ReceiverHDU, in ReceiverHDU axes, through 'ECEF'
-    worldc::Vec3 p_BowWave_Drogue_;  // position of O_Drogue relative to O_BowWave, in BowWave axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_Drogue_;  // position of O_Drogue relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Vec3 p_TankerBody_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_TankerBody, in TankerBody axes, through 'ECEF'
-    worldc::Vec3 p_TankerWake_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_TankerWake, in TankerWake axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_ReceiverCarriedNED_;  // position of O_ReceiverCarriedNED relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Mat3 R_TankerBody_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerBody'
-    worldc::Mat3 R_TankerWake_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'TankerWake'
-    worldc::Vec3 p_TankerBody_ProbeTip_;  // position of O_ProbeTip relative to O_TankerBody, in TankerBody axes, through 'ECEF'
-    worldc::Vec3 p_Drogue_ProbeTip_;  // position of O_ProbeTip relative to O_Drogue, in Drogue axes, through 'ECEF'
-    worldc::Vec3 p_TankerWake_ProbeTip_;  // position of O_ProbeTip relative to O_TankerWake, in TankerWake axes, through 'ECEF'
-    worldc::Vec3 p_GustAxes_ProbeTip_;  // position of O_ProbeTip relative to O_GustAxes, in GustAxes axes, through 'ECEF'
-    worldc::Mat3 R_TankerBody_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'TankerBody'
+    // position of O_HoseExit relative to O_BowWave, in BowWave axes, through 'ECEF'
+    worldc::Vec3 p_BowWave_HoseExit_;
+    // position of O_HoseExit relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_HoseExit_;
+    // position of O_Drogue relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
+    worldc::Vec3 p_TankerWake_Drogue_;
+    // position of O_Drogue relative to O_ReceiverHDU, in ReceiverHDU axes, through 'ECEF'
+    worldc::Vec3 p_ReceiverHDU_Drogue_;
+    // position of O_Drogue relative to O_BowWave, in BowWave axes, through 'ECEF'
+    worldc::Vec3 p_BowWave_Drogue_;
+    // position of O_Drogue relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_Drogue_;
+    // position of O_ReceiverCarriedNED relative to O_TankerBody, in TankerBody axes, through 'ECEF'
+    worldc::Vec3 p_TankerBody_ReceiverCarriedNED_;
+    // position of O_ReceiverCarriedNED relative to O_TankerWake, in TankerWake axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_ReceiverCarriedNED_;
+    // position of O_ReceiverCarriedNED relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_ReceiverCarriedNED_;
+    // orientation of 'ReceiverBody' relative to 'TankerBody'
+    worldc::Mat3 R_TankerBody_ReceiverBody_;
+    // orientation of 'ReceiverBody' relative to 'TankerWake'
+    worldc::Mat3 R_TankerWake_ReceiverBody_;
+    // position of O_ProbeTip relative to O_TankerBody, in TankerBody axes, through 'ECEF'
+    worldc::Vec3 p_TankerBody_ProbeTip_;
+    // position of O_ProbeTip relative to O_Drogue, in Drogue axes, through 'ECEF'
+    worldc::Vec3 p_Drogue_ProbeTip_;
+    // position of O_ProbeTip relative to O_TankerWake, in TankerWake axes, through 'ECEF'
+    worldc::Vec3 p_TankerWake_ProbeTip_;
+    // position of O_ProbeTip relative to O_GustAxes, in GustAxes axes, through 'ECEF'
+    worldc::Vec3 p_GustAxes_ProbeTip_;
+    // orientation of 'ReceiverHDU' relative to 'TankerBody'
+    worldc::Mat3 R_TankerBody_ReceiverHDU_;
     worldc::Mat3 R_TankerBody_GustAxes_;  // orientation of 'GustAxes' relative to 'TankerBody'
     worldc::Mat3 R_ReceiverBody_GustAxes_;  // orientation of 'GustAxes' relative to 'ReceiverBody'
 
     // Wind fields, each written in its frame's local coordinates.
-    worldc::wind::VortexPair wind_TankerVortices_;  // wind 'TankerVortices' (vortex_pair), in 'TankerWake'
-    worldc::wind::PointSource wind_ReceiverBowWave_;  // wind 'ReceiverBowWave' (bow_wave), in 'BowWave'
+    // wind 'TankerVortices' (vortex_pair), in 'TankerWake'
+    worldc::wind::VortexPair wind_TankerVortices_;
+    // wind 'ReceiverBowWave' (bow_wave), in 'BowWave'
+    worldc::wind::PointSource wind_ReceiverBowWave_;
     worldc::wind::Dryden wind_Turbulence_;  // wind 'Turbulence' (dryden), in 'TankerBody'
-    worldc::wind::OneMinusCosineGust wind_VerticalGust_;  // wind 'VerticalGust' (gust), in 'GustAxes'
+    // wind 'VerticalGust' (gust), in 'GustAxes'
+    worldc::wind::OneMinusCosineGust wind_VerticalGust_;
 
     // Lifting lines, built and factorized at construction, and the wind at their control points.
     worldc::aero::LiftingLine aero_ReceiverAero_;  // aero 'ReceiverAero'
-    worldc::Vec3 aero_wind_ReceiverAero_[60];  // aero 'ReceiverAero': wind at each control point, in its axes
+    // aero 'ReceiverAero': wind at each control point, in its axes
+    worldc::Vec3 aero_wind_ReceiverAero_[60];
 
     // Twists along the twist tree, each computed once per step.
-    worldc::Twist twist_ECEF_TankerCarriedNED_;  // twist of 'TankerCarriedNED' relative to 'ECEF', at O_TankerCarriedNED, in ECEF axes
-    worldc::Twist twist_ECEF_TankerBody_;  // twist of 'TankerBody' relative to 'ECEF', at O_TankerBody, in ECEF axes
-    worldc::Twist twist_ECEF_HoseExit_;  // twist of 'HoseExit' relative to 'ECEF', at O_HoseExit, in ECEF axes
-    worldc::Twist twist_ECEF_Drogue_;  // twist of 'Drogue' relative to 'ECEF', at O_Drogue, in ECEF axes
-    worldc::Twist twist_ECEF_ReceiverBody_;  // twist of 'ReceiverBody' relative to 'ECEF', at O_ReceiverBody, in ECEF axes
-    worldc::Twist twist_ECEF_ProbeTip_;  // twist of 'ProbeTip' relative to 'ECEF', at O_ProbeTip, in ECEF axes
-    worldc::Twist twist_ECEF_ReceiverHDU_;  // twist of 'ReceiverHDU' relative to 'ECEF', at O_ReceiverHDU, in ECEF axes
-    worldc::Twist twist_ECEF_ReceiverAero_;  // twist of 'ReceiverAero' relative to 'ECEF', at O_ReceiverAero, in ECEF axes
+    // twist of 'TankerCarriedNED' relative to 'ECEF', at O_TankerCarriedNED, in ECEF axes
+    worldc::Twist twist_ECEF_TankerCarriedNED_;
+    // twist of 'TankerBody' relative to 'ECEF', at O_TankerBody, in ECEF axes
+    worldc::Twist twist_ECEF_TankerBody_;
+    // twist of 'HoseExit' relative to 'ECEF', at O_HoseExit, in ECEF axes
+    worldc::Twist twist_ECEF_HoseExit_;
+    // twist of 'Drogue' relative to 'ECEF', at O_Drogue, in ECEF axes
+    worldc::Twist twist_ECEF_Drogue_;
+    // twist of 'ReceiverBody' relative to 'ECEF', at O_ReceiverBody, in ECEF axes
+    worldc::Twist twist_ECEF_ReceiverBody_;
+    // twist of 'ProbeTip' relative to 'ECEF', at O_ProbeTip, in ECEF axes
+    worldc::Twist twist_ECEF_ProbeTip_;
+    // twist of 'ReceiverHDU' relative to 'ECEF', at O_ReceiverHDU, in ECEF axes
+    worldc::Twist twist_ECEF_ReceiverHDU_;
+    // twist of 'ReceiverAero' relative to 'ECEF', at O_ReceiverAero, in ECEF axes
+    worldc::Twist twist_ECEF_ReceiverAero_;
 };
 
 // The world 'refueling': set the inputs, synchronize, query the returned View.

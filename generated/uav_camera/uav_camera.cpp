@@ -52,15 +52,18 @@ Inputs::Inputs()
 
 View::View()
 {
-    worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0), R_Airfield_Runway_);
+    worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0),
+                                   R_Airfield_Runway_);
     worldc::to_vec3(worldc::cartesian(120.0, -40.0, 0.0), p_Airfield_Runway_);
     worldc::to_vec3(worldc::cartesian(0.3, 0.0, 0.15), p_Body_GimbalBase_);
     worldc::rotation_from_quaternion(worldc::quaternion(0.5, 0.5, 0.5, 0.5), R_GimbalYaw_Camera_);
     worldc::to_vec3(worldc::cartesian(0.04, 0.0, 0.02), p_GimbalYaw_Camera_);
-    worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1), p_Body_Antenna_);
+    worldc::cartesian_from_cylindrical(worldc::cylindrical(0.25, 1.5707963267948966, -0.1),
+                                       p_Body_Antenna_);
     worldc::to_vec3(worldc::cartesian(0.0, 0.0, 100.0), point_camera_twist_);
     wind_SurfaceWind_.set(6.0, 0.6096, 3.490658503988659);
-    wind_TerrainFlow_.set(grid_TerrainFlow, 4, 3, 2, worldc::Vec3(-300.0, -200.0, -120.0), worldc::Vec3(200.0, 200.0, 120.0));
+    wind_TerrainFlow_.set(grid_TerrainFlow, 4, 3, 2, worldc::Vec3(-300.0, -200.0, -120.0),
+                          worldc::Vec3(200.0, 200.0, 120.0));
 }
 
 target_in_camera_type View::target_in_camera() const
@@ -70,7 +73,9 @@ target_in_camera_type View::target_in_camera() const
 
 camera_pose_type View::camera_pose() const
 {
-    return worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield>(worldc::Position<frame::Camera, frame::Airfield, frame::Airfield>(p_Airfield_Camera_), worldc::Orientation<frame::Camera, frame::Airfield>(R_Airfield_Camera_));
+    return worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield>(
+            worldc::Position<frame::Camera, frame::Airfield, frame::Airfield>(p_Airfield_Camera_),
+            worldc::Orientation<frame::Camera, frame::Airfield>(R_Airfield_Camera_));
 }
 
 uav_from_runway_type View::uav_from_runway() const
@@ -83,16 +88,23 @@ antenna_in_body_type View::antenna_in_body() const
     return worldc::Position<frame::Antenna, frame::Body, frame::Body>(p_Body_Antenna_);
 }
 
-ray_in_runway_type View::ray_in_runway(const worldc::Point<frame::Camera>& at, worldc::Status& status) const
+ray_in_runway_type View::ray_in_runway(const worldc::Point<frame::Camera>& at,
+                                       worldc::Status& status) const
 {
     status.clear();
-    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "ray_in_runway", "at.x", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "ray_in_runway", "at.y", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "ray_in_runway", "at.z", "[-1e9, 1e9] m", status);
+    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "ray_in_runway", "at.x",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "ray_in_runway", "at.y",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "ray_in_runway", "at.z",
+                         "[-1e9, 1e9] m", status);
     if (!status.is_ok()) {
-        return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(worldc::Vec3::Zero());
+        return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(
+                worldc::Vec3::Zero());
     }
-    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(worldc::rotate(R_Airfield_Runway_, worldc::transform_point(R_Runway_Camera_, p_Runway_Camera_, at.xyz())));
+    return worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield>(
+            worldc::rotate(R_Airfield_Runway_,
+                           worldc::transform_point(R_Runway_Camera_, p_Runway_Camera_, at.xyz())));
 }
 
 camera_attitude_type View::camera_attitude() const
@@ -102,38 +114,59 @@ camera_attitude_type View::camera_attitude() const
 
 camera_rate_type View::camera_rate() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), p_Airfield_Camera_);
-    return worldc::AngularVelocity<frame::Camera, frame::Airfield, frame::Camera>(R_Airfield_Camera_.transpose() * t.angular);
+    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_,
+                                                   worldc::Twist(), worldc::Vec3::Zero(),
+                                                   p_Airfield_Camera_);
+    return worldc::AngularVelocity<frame::Camera, frame::Airfield, frame::Camera>(
+            R_Airfield_Camera_.transpose() * t.angular);
 }
 
 target_motion_type View::target_motion() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Target_, p_Airfield_Target_, twist_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_);
-    return worldc::Velocity<frame::Target, frame::Camera, frame::Camera>(R_Airfield_Camera_.transpose() * t.linear);
+    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Target_, p_Airfield_Target_,
+                                                   twist_Airfield_Camera_, p_Airfield_Camera_,
+                                                   p_Airfield_Target_);
+    return worldc::Velocity<frame::Target, frame::Camera, frame::Camera>(
+            R_Airfield_Camera_.transpose() * t.linear);
 }
 
 camera_twist_type View::camera_twist() const
 {
-    const worldc::Twist t = worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), R_Airfield_Camera_ * point_camera_twist_ + p_Airfield_Camera_);
-    return worldc::TwistOf<frame::Camera, frame::Airfield, worldc::PointOf<frame::Camera>, frame::Airfield>(t);
+    const worldc::Twist t = worldc::relative_twist(
+            twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(),
+            R_Airfield_Camera_ * point_camera_twist_ + p_Airfield_Camera_);
+    return worldc::TwistOf<frame::Camera, frame::Airfield, worldc::PointOf<frame::Camera>,
+                           frame::Airfield>(t);
 }
 
-gimbal_load_type View::gimbal_load(const worldc::WrenchAt<worldc::PointOf<frame::Camera>, frame::Camera>& wrench, const worldc::Point<frame::Camera>& at, worldc::Status& status) const
+gimbal_load_type View::gimbal_load(
+        const worldc::WrenchAt<worldc::PointOf<frame::Camera>, frame::Camera>& wrench,
+        const worldc::Point<frame::Camera>& at, worldc::Status& status) const
 {
     status.clear();
-    worldc::check_within(wrench.force().x(), -1000000000000.0, 1000000000000.0, "gimbal_load", "given.force.x", "[-1e12, 1e12] N", status);
-    worldc::check_within(wrench.force().y(), -1000000000000.0, 1000000000000.0, "gimbal_load", "given.force.y", "[-1e12, 1e12] N", status);
-    worldc::check_within(wrench.force().z(), -1000000000000.0, 1000000000000.0, "gimbal_load", "given.force.z", "[-1e12, 1e12] N", status);
-    worldc::check_within(wrench.moment().x(), -1000000000000.0, 1000000000000.0, "gimbal_load", "given.moment.x", "[-1e12, 1e12] N.m", status);
-    worldc::check_within(wrench.moment().y(), -1000000000000.0, 1000000000000.0, "gimbal_load", "given.moment.y", "[-1e12, 1e12] N.m", status);
-    worldc::check_within(wrench.moment().z(), -1000000000000.0, 1000000000000.0, "gimbal_load", "given.moment.z", "[-1e12, 1e12] N.m", status);
-    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "gimbal_load", "at.x", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "gimbal_load", "at.y", "[-1e9, 1e9] m", status);
-    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "gimbal_load", "at.z", "[-1e9, 1e9] m", status);
+    worldc::check_within(wrench.force().x(), -1000000000000.0, 1000000000000.0, "gimbal_load",
+                         "given.force.x", "[-1e12, 1e12] N", status);
+    worldc::check_within(wrench.force().y(), -1000000000000.0, 1000000000000.0, "gimbal_load",
+                         "given.force.y", "[-1e12, 1e12] N", status);
+    worldc::check_within(wrench.force().z(), -1000000000000.0, 1000000000000.0, "gimbal_load",
+                         "given.force.z", "[-1e12, 1e12] N", status);
+    worldc::check_within(wrench.moment().x(), -1000000000000.0, 1000000000000.0, "gimbal_load",
+                         "given.moment.x", "[-1e12, 1e12] N.m", status);
+    worldc::check_within(wrench.moment().y(), -1000000000000.0, 1000000000000.0, "gimbal_load",
+                         "given.moment.y", "[-1e12, 1e12] N.m", status);
+    worldc::check_within(wrench.moment().z(), -1000000000000.0, 1000000000000.0, "gimbal_load",
+                         "given.moment.z", "[-1e12, 1e12] N.m", status);
+    worldc::check_within(at.x(), -1000000000.0, 1000000000.0, "gimbal_load", "at.x",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.y(), -1000000000.0, 1000000000.0, "gimbal_load", "at.y",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(at.z(), -1000000000.0, 1000000000.0, "gimbal_load", "at.z",
+                         "[-1e9, 1e9] m", status);
     if (!status.is_ok()) {
         return worldc::WrenchAt<frame::Body, frame::Body>(worldc::Wrench());
     }
-    return worldc::WrenchAt<frame::Body, frame::Body>(wrench.value().moved_by(at.xyz()).rotated(R_Body_Camera_).moved_by(p_Body_Camera_));
+    return worldc::WrenchAt<frame::Body, frame::Body>(
+            wrench.value().moved_by(at.xyz()).rotated(R_Body_Camera_).moved_by(p_Body_Camera_));
 }
 
 wind_at_camera_type View::wind_at_camera() const
@@ -148,10 +181,15 @@ wind_at_camera_type View::wind_at_camera() const
 camera_airflow_type View::camera_airflow() const
 {
     worldc::Vec3 w = worldc::Vec3::Zero();
-    w += R_Airfield_Camera_.transpose() * wind_SurfaceWind_.at(p_Airfield_Camera_);  // wind 'SurfaceWind'
-    w += R_Runway_Camera_.transpose() * wind_TerrainFlow_.at(p_Runway_Camera_);  // wind 'TerrainFlow'
+    // wind 'SurfaceWind'
+    w += R_Airfield_Camera_.transpose() * wind_SurfaceWind_.at(p_Airfield_Camera_);
+    // wind 'TerrainFlow'
+    w += R_Runway_Camera_.transpose() * wind_TerrainFlow_.at(p_Runway_Camera_);
     w += R_Airfield_Camera_.transpose() * wind_Breeze_.at(p_Airfield_Camera_);  // wind 'Breeze'
-    w -= R_Airfield_Camera_.transpose() * worldc::relative_twist(twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(), p_Airfield_Camera_).linear;  // minus the point's velocity relative to 'Airfield'
+    // minus the point's velocity relative to 'Airfield'
+    w -= R_Airfield_Camera_.transpose() * worldc::relative_twist(
+            twist_Airfield_Camera_, p_Airfield_Camera_, worldc::Twist(), worldc::Vec3::Zero(),
+            p_Airfield_Camera_).linear;
     return worldc::RelativeWindAt<frame::Camera, frame::Camera>(w);
 }
 
@@ -172,25 +210,41 @@ void View::step(const Inputs& inputs)
     // frame 'Target'
     worldc::cartesian_from_spherical(inputs.Target.position, p_Runway_Target_);
     // shared compositions
-    worldc::compose_positions(p_Airfield_Body_, R_Airfield_Body_, p_Body_GimbalBase_, p_Airfield_GimbalBase_);
+    worldc::compose_positions(p_Airfield_Body_, R_Airfield_Body_, p_Body_GimbalBase_,
+                              p_Airfield_GimbalBase_);
     worldc::compose_rotations(R_Airfield_Body_, R_GimbalBase_GimbalYaw_, R_Airfield_GimbalYaw_);
     worldc::compose_rotations(R_Airfield_GimbalYaw_, R_GimbalYaw_Camera_, R_Airfield_Camera_);
-    worldc::compose_positions(p_Airfield_GimbalBase_, R_Airfield_GimbalYaw_, p_GimbalYaw_Camera_, p_Airfield_Camera_);
+    worldc::compose_positions(p_Airfield_GimbalBase_, R_Airfield_GimbalYaw_, p_GimbalYaw_Camera_,
+                              p_Airfield_Camera_);
     worldc::compose_rotations(R_GimbalBase_GimbalYaw_, R_GimbalYaw_Camera_, R_Body_Camera_);
-    worldc::compose_positions(p_Body_GimbalBase_, R_GimbalBase_GimbalYaw_, p_GimbalYaw_Camera_, p_Body_Camera_);
-    worldc::compose_positions(p_Airfield_Runway_, R_Airfield_Runway_, p_Runway_Target_, p_Airfield_Target_);
+    worldc::compose_positions(p_Body_GimbalBase_, R_GimbalBase_GimbalYaw_, p_GimbalYaw_Camera_,
+                              p_Body_Camera_);
+    worldc::compose_positions(p_Airfield_Runway_, R_Airfield_Runway_, p_Runway_Target_,
+                              p_Airfield_Target_);
     // relative poses of the queries
     worldc::relative_rotation(R_Airfield_Runway_, R_Airfield_Body_, R_Runway_Body_);
-    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Body_, p_Runway_Body_);
+    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Body_,
+                              p_Runway_Body_);
     worldc::relative_rotation(R_Airfield_Runway_, R_Airfield_Camera_, R_Runway_Camera_);
-    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Camera_, p_Runway_Camera_);
-    worldc::relative_position(R_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_, p_Camera_Target_);
+    worldc::relative_position(R_Airfield_Runway_, p_Airfield_Runway_, p_Airfield_Camera_,
+                              p_Runway_Camera_);
+    worldc::relative_position(R_Airfield_Camera_, p_Airfield_Camera_, p_Airfield_Target_,
+                              p_Camera_Target_);
     // twists along the twist tree
-    twist_Airfield_Body_ = worldc::Twist(R_Airfield_Body_ * worldc::to_vec3(inputs.Body.angular_velocity), worldc::to_vec3(inputs.Body.velocity));
-    twist_Airfield_GimbalBase_ = worldc::chain_twist(twist_Airfield_Body_, p_Airfield_Body_, p_Airfield_GimbalBase_, worldc::Twist());
-    twist_Airfield_GimbalYaw_ = worldc::chain_twist(twist_Airfield_GimbalBase_, p_Airfield_GimbalBase_, p_Airfield_GimbalBase_, worldc::Twist(R_Airfield_GimbalYaw_ * worldc::to_vec3(inputs.GimbalYaw.angular_velocity), worldc::Vec3::Zero()));
-    twist_Airfield_Camera_ = worldc::chain_twist(twist_Airfield_GimbalYaw_, p_Airfield_GimbalBase_, p_Airfield_Camera_, worldc::Twist());
-    twist_Airfield_Target_ = worldc::Twist(worldc::Vec3::Zero(), R_Airfield_Runway_ * worldc::to_vec3(inputs.Target.velocity));
+    twist_Airfield_Body_ = worldc::Twist(
+            R_Airfield_Body_ * worldc::to_vec3(inputs.Body.angular_velocity),
+            worldc::to_vec3(inputs.Body.velocity));
+    twist_Airfield_GimbalBase_ = worldc::chain_twist(twist_Airfield_Body_, p_Airfield_Body_,
+                                                     p_Airfield_GimbalBase_, worldc::Twist());
+    twist_Airfield_GimbalYaw_ = worldc::chain_twist(
+            twist_Airfield_GimbalBase_, p_Airfield_GimbalBase_, p_Airfield_GimbalBase_,
+            worldc::Twist(
+                    R_Airfield_GimbalYaw_ * worldc::to_vec3(inputs.GimbalYaw.angular_velocity),
+                    worldc::Vec3::Zero()));
+    twist_Airfield_Camera_ = worldc::chain_twist(twist_Airfield_GimbalYaw_, p_Airfield_GimbalBase_,
+                                                 p_Airfield_Camera_, worldc::Twist());
+    twist_Airfield_Target_ = worldc::Twist(
+            worldc::Vec3::Zero(), R_Airfield_Runway_ * worldc::to_vec3(inputs.Target.velocity));
     // wind 'Breeze'
     wind_Breeze_.set(worldc::wind::wind_from(inputs.Breeze.speed, 4.71238898038469));
 }
@@ -203,29 +257,51 @@ World::World()
 const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
 {
     status.clear();
-    worldc::check_within(inputs.Body.position.x, -1000000000.0, 1000000000.0, "Body", "position.x", "[-1e9, 1e9] m", status);
-    worldc::check_within(inputs.Body.position.y, -1000000000.0, 1000000000.0, "Body", "position.y", "[-1e9, 1e9] m", status);
-    worldc::check_within(inputs.Body.position.z, -1000000000.0, 1000000000.0, "Body", "position.z", "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Body.position.x, -1000000000.0, 1000000000.0, "Body", "position.x",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Body.position.y, -1000000000.0, 1000000000.0, "Body", "position.y",
+                         "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Body.position.z, -1000000000.0, 1000000000.0, "Body", "position.z",
+                         "[-1e9, 1e9] m", status);
     worldc::check_unit_quaternion(inputs.Body.orientation, "Body", "orientation", status);
-    worldc::check_within(inputs.Body.velocity.x, -100000.0, 100000.0, "Body", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Body.velocity.y, -100000.0, 100000.0, "Body", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Body.velocity.z, -100000.0, 100000.0, "Body", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Body.angular_velocity.x, -1000.0, 1000.0, "Body", "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.Body.angular_velocity.y, -1000.0, 1000.0, "Body", "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.Body.angular_velocity.z, -1000.0, 1000.0, "Body", "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.GimbalYaw.orientation.yaw, -1000000.0, 1000000.0, "GimbalYaw", "orientation.yaw", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.GimbalYaw.orientation.pitch, -1000000.0, 1000000.0, "GimbalYaw", "orientation.pitch", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.GimbalYaw.orientation.roll, -1000000.0, 1000000.0, "GimbalYaw", "orientation.roll", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.GimbalYaw.angular_velocity.x, -1000.0, 1000.0, "GimbalYaw", "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.GimbalYaw.angular_velocity.y, -1000.0, 1000.0, "GimbalYaw", "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.GimbalYaw.angular_velocity.z, -1000.0, 1000.0, "GimbalYaw", "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
-    worldc::check_within(inputs.Target.position.range, -1000000000.0, 1000000000.0, "Target", "position.range", "[-1e9, 1e9] m", status);
-    worldc::check_within(inputs.Target.position.azimuth, -1000000.0, 1000000.0, "Target", "position.azimuth", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.Target.position.elevation, -1000000.0, 1000000.0, "Target", "position.elevation", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.Target.velocity.x, -100000.0, 100000.0, "Target", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Target.velocity.y, -100000.0, 100000.0, "Target", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Target.velocity.z, -100000.0, 100000.0, "Target", "velocity.z", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.Breeze.speed, 0.0, 100000.0, "Breeze", "speed", "[0, 1e5] m/s", status);
+    worldc::check_within(inputs.Body.velocity.x, -100000.0, 100000.0, "Body", "velocity.x",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Body.velocity.y, -100000.0, 100000.0, "Body", "velocity.y",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Body.velocity.z, -100000.0, 100000.0, "Body", "velocity.z",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Body.angular_velocity.x, -1000.0, 1000.0, "Body",
+                         "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.Body.angular_velocity.y, -1000.0, 1000.0, "Body",
+                         "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.Body.angular_velocity.z, -1000.0, 1000.0, "Body",
+                         "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.GimbalYaw.orientation.yaw, -1000000.0, 1000000.0, "GimbalYaw",
+                         "orientation.yaw", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.GimbalYaw.orientation.pitch, -1000000.0, 1000000.0, "GimbalYaw",
+                         "orientation.pitch", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.GimbalYaw.orientation.roll, -1000000.0, 1000000.0, "GimbalYaw",
+                         "orientation.roll", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.GimbalYaw.angular_velocity.x, -1000.0, 1000.0, "GimbalYaw",
+                         "angular_velocity.x", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.GimbalYaw.angular_velocity.y, -1000.0, 1000.0, "GimbalYaw",
+                         "angular_velocity.y", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.GimbalYaw.angular_velocity.z, -1000.0, 1000.0, "GimbalYaw",
+                         "angular_velocity.z", "[-1e3, 1e3] rad/s", status);
+    worldc::check_within(inputs.Target.position.range, -1000000000.0, 1000000000.0, "Target",
+                         "position.range", "[-1e9, 1e9] m", status);
+    worldc::check_within(inputs.Target.position.azimuth, -1000000.0, 1000000.0, "Target",
+                         "position.azimuth", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.Target.position.elevation, -1000000.0, 1000000.0, "Target",
+                         "position.elevation", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.Target.velocity.x, -100000.0, 100000.0, "Target", "velocity.x",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Target.velocity.y, -100000.0, 100000.0, "Target", "velocity.y",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Target.velocity.z, -100000.0, 100000.0, "Target", "velocity.z",
+                         "[-1e5, 1e5] m/s", status);
+    worldc::check_within(inputs.Breeze.speed, 0.0, 100000.0, "Breeze", "speed", "[0, 1e5] m/s",
+                         status);
     if (status.is_ok()) {
         view_.step(inputs);
     }

@@ -28,7 +28,8 @@ namespace frame {
 struct RootFrame {};  // the implicit root
 struct Airfield {};  // fixed relative to 'RootFrame'
 struct Runway {};  // fixed relative to 'Airfield': position cartesian, orientation euler321
-struct Body {};  // moving relative to 'Airfield': position cartesian input, orientation quaternion_wxyz input
+// moving relative to 'Airfield': position cartesian input, orientation quaternion_wxyz input
+struct Body {};
 struct GimbalBase {};  // fixed relative to 'Body': position cartesian
 struct GimbalYaw {};  // moving relative to 'GimbalBase': orientation euler321 input
 struct Camera {};  // fixed relative to 'GimbalYaw': position cartesian, orientation quaternion_wxyz
@@ -46,10 +47,12 @@ struct Body {
 };
 struct GimbalYaw {
     worldc::Euler321 orientation;  // of GimbalYaw relative to GimbalBase (euler321)
-    worldc::Cartesian angular_velocity;  // of GimbalYaw relative to GimbalBase, in GimbalYaw axes [rad/s]
+    // of GimbalYaw relative to GimbalBase, in GimbalYaw axes [rad/s]
+    worldc::Cartesian angular_velocity;
 };
 struct Target {
-    worldc::Spherical position;  // of O_Target relative to Runway: range [m], azimuth [rad], elevation [rad]
+    // of O_Target relative to Runway: range [m], azimuth [rad], elevation [rad]
+    worldc::Spherical position;
     worldc::Cartesian velocity;  // of O_Target relative to Runway, in Runway axes [m/s]
 };
 struct Breeze {
@@ -70,11 +73,13 @@ typedef worldc::Position<frame::Target, frame::Camera, frame::Camera> target_in_
 typedef worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield> camera_pose_type;
 typedef worldc::Position<frame::Body, frame::Runway, frame::Runway> uav_from_runway_type;
 typedef worldc::Position<frame::Antenna, frame::Body, frame::Body> antenna_in_body_type;
-typedef worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway, frame::Airfield> ray_in_runway_type;
+typedef worldc::Position<worldc::PointOf<frame::Camera>, frame::Runway,
+                         frame::Airfield> ray_in_runway_type;
 typedef worldc::Orientation<frame::Camera, frame::Body> camera_attitude_type;
 typedef worldc::AngularVelocity<frame::Camera, frame::Airfield, frame::Camera> camera_rate_type;
 typedef worldc::Velocity<frame::Target, frame::Camera, frame::Camera> target_motion_type;
-typedef worldc::TwistOf<frame::Camera, frame::Airfield, worldc::PointOf<frame::Camera>, frame::Airfield> camera_twist_type;
+typedef worldc::TwistOf<frame::Camera, frame::Airfield, worldc::PointOf<frame::Camera>,
+                        frame::Airfield> camera_twist_type;
 typedef worldc::WrenchAt<frame::Body, frame::Body> gimbal_load_type;
 typedef worldc::WindAt<frame::Camera, frame::Airfield> wind_at_camera_type;
 typedef worldc::RelativeWindAt<frame::Camera, frame::Camera> camera_airflow_type;
@@ -94,20 +99,27 @@ public:
     uav_from_runway_type uav_from_runway() const;
     // query 'antenna_in_body': position of O_Antenna relative to O_Body, in Body axes
     antenna_in_body_type antenna_in_body() const;
-    // query 'ray_in_runway': position of a point given in Camera coordinates (spherical), relative to O_Runway, in Airfield axes
+    // query 'ray_in_runway': position of a point given in Camera coordinates (spherical), relative
+    // to O_Runway, in Airfield axes
     // Clears `status`; an argument outside its domain is recorded there and gives zero.
-    ray_in_runway_type ray_in_runway(const worldc::Point<frame::Camera>& at, worldc::Status& status) const;
+    ray_in_runway_type ray_in_runway(const worldc::Point<frame::Camera>& at,
+                                     worldc::Status& status) const;
     // query 'camera_attitude': orientation of Camera relative to Body
     camera_attitude_type camera_attitude() const;
     // query 'camera_rate': angular velocity of Camera relative to Airfield, in Camera axes
     camera_rate_type camera_rate() const;
-    // query 'target_motion': velocity of O_Target, as a point of Target, relative to Camera, in Camera axes
+    // query 'target_motion': velocity of O_Target, as a point of Target, relative to Camera, in
+    // Camera axes
     target_motion_type target_motion() const;
-    // query 'camera_twist': twist of Camera relative to Airfield at a point given in Camera coordinates, in Airfield axes
+    // query 'camera_twist': twist of Camera relative to Airfield at a point given in Camera
+    // coordinates, in Airfield axes
     camera_twist_type camera_twist() const;
-    // query 'gimbal_load': a wrench given at a point given in Camera coordinates in Camera axes, moved to O_Body, in Body axes
+    // query 'gimbal_load': a wrench given at a point given in Camera coordinates in Camera axes,
+    // moved to O_Body, in Body axes
     // Clears `status`; an argument outside its domain is recorded there and gives zero.
-    gimbal_load_type gimbal_load(const worldc::WrenchAt<worldc::PointOf<frame::Camera>, frame::Camera>& wrench, const worldc::Point<frame::Camera>& at, worldc::Status& status) const;
+    gimbal_load_type gimbal_load(
+            const worldc::WrenchAt<worldc::PointOf<frame::Camera>, frame::Camera>& wrench,
+            const worldc::Point<frame::Camera>& at, worldc::Status& status) const;
     // query 'wind_at_camera': wind at O_Camera, in Airfield axes
     wind_at_camera_type wind_at_camera() const;
     // query 'camera_airflow': relative wind at O_Camera, in Camera axes
@@ -122,34 +134,48 @@ private:
 
     // Constant poses, folded once at construction.
     worldc::Mat3 R_Airfield_Runway_;  // orientation of 'Runway' relative to 'Airfield' (constant)
-    worldc::Vec3 p_Airfield_Runway_;  // position of O_Runway relative to O_Airfield, in Airfield axes (constant)
-    worldc::Vec3 p_Body_GimbalBase_;  // position of O_GimbalBase relative to O_Body, in Body axes (constant)
+    // position of O_Runway relative to O_Airfield, in Airfield axes (constant)
+    worldc::Vec3 p_Airfield_Runway_;
+    // position of O_GimbalBase relative to O_Body, in Body axes (constant)
+    worldc::Vec3 p_Body_GimbalBase_;
     worldc::Mat3 R_GimbalYaw_Camera_;  // orientation of 'Camera' relative to 'GimbalYaw' (constant)
-    worldc::Vec3 p_GimbalYaw_Camera_;  // position of O_Camera relative to O_GimbalYaw, in GimbalYaw axes (constant)
-    worldc::Vec3 p_Body_Antenna_;  // position of O_Antenna relative to O_Body, in Body axes (constant)
+    // position of O_Camera relative to O_GimbalYaw, in GimbalYaw axes (constant)
+    worldc::Vec3 p_GimbalYaw_Camera_;
+    // position of O_Antenna relative to O_Body, in Body axes (constant)
+    worldc::Vec3 p_Body_Antenna_;
     worldc::Vec3 point_camera_twist_;  // the point of query 'camera_twist', in Camera coordinates
 
     // Moving edges, one per moving frame.
-    worldc::Vec3 p_Airfield_Body_;  // position of O_Body relative to O_Airfield, in Airfield axes, updated each step
-    worldc::Mat3 R_Airfield_Body_;  // orientation of 'Body' relative to 'Airfield', updated each step
-    worldc::Mat3 R_GimbalBase_GimbalYaw_;  // orientation of 'GimbalYaw' relative to 'GimbalBase', updated each step
-    worldc::Vec3 p_Runway_Target_;  // position of O_Target relative to O_Runway, in Runway axes, updated each step
+    // position of O_Body relative to O_Airfield, in Airfield axes, updated each step
+    worldc::Vec3 p_Airfield_Body_;
+    // orientation of 'Body' relative to 'Airfield', updated each step
+    worldc::Mat3 R_Airfield_Body_;
+    // orientation of 'GimbalYaw' relative to 'GimbalBase', updated each step
+    worldc::Mat3 R_GimbalBase_GimbalYaw_;
+    // position of O_Target relative to O_Runway, in Runway axes, updated each step
+    worldc::Vec3 p_Runway_Target_;
 
     // Compositions shared by the queries, each computed once per step.
-    worldc::Vec3 p_Airfield_GimbalBase_;  // position of O_GimbalBase relative to O_Airfield, in Airfield axes
+    // position of O_GimbalBase relative to O_Airfield, in Airfield axes
+    worldc::Vec3 p_Airfield_GimbalBase_;
     worldc::Mat3 R_Airfield_GimbalYaw_;  // orientation of 'GimbalYaw' relative to 'Airfield'
     worldc::Mat3 R_Airfield_Camera_;  // orientation of 'Camera' relative to 'Airfield'
-    worldc::Vec3 p_Airfield_Camera_;  // position of O_Camera relative to O_Airfield, in Airfield axes
+    // position of O_Camera relative to O_Airfield, in Airfield axes
+    worldc::Vec3 p_Airfield_Camera_;
     worldc::Mat3 R_Body_Camera_;  // orientation of 'Camera' relative to 'Body'
     worldc::Vec3 p_Body_Camera_;  // position of O_Camera relative to O_Body, in Body axes
-    worldc::Vec3 p_Airfield_Target_;  // position of O_Target relative to O_Airfield, in Airfield axes
+    // position of O_Target relative to O_Airfield, in Airfield axes
+    worldc::Vec3 p_Airfield_Target_;
 
     // Relative poses of the queries.
     worldc::Mat3 R_Runway_Body_;  // orientation of 'Body' relative to 'Runway'
-    worldc::Vec3 p_Runway_Body_;  // position of O_Body relative to O_Runway, in Runway axes, through 'Airfield'
+    // position of O_Body relative to O_Runway, in Runway axes, through 'Airfield'
+    worldc::Vec3 p_Runway_Body_;
     worldc::Mat3 R_Runway_Camera_;  // orientation of 'Camera' relative to 'Runway'
-    worldc::Vec3 p_Runway_Camera_;  // position of O_Camera relative to O_Runway, in Runway axes, through 'Airfield'
-    worldc::Vec3 p_Camera_Target_;  // position of O_Target relative to O_Camera, in Camera axes, through 'Airfield'
+    // position of O_Camera relative to O_Runway, in Runway axes, through 'Airfield'
+    worldc::Vec3 p_Runway_Camera_;
+    // position of O_Target relative to O_Camera, in Camera axes, through 'Airfield'
+    worldc::Vec3 p_Camera_Target_;
 
     // Wind fields, each written in its frame's local coordinates.
     worldc::wind::LogShear wind_SurfaceWind_;  // wind 'SurfaceWind' (log_shear), in 'Airfield'
@@ -157,11 +183,16 @@ private:
     worldc::wind::Steady wind_Breeze_;  // wind 'Breeze' (steady), in 'Airfield'
 
     // Twists along the twist tree, each computed once per step.
-    worldc::Twist twist_Airfield_Body_;  // twist of 'Body' relative to 'Airfield', at O_Body, in Airfield axes
-    worldc::Twist twist_Airfield_GimbalBase_;  // twist of 'GimbalBase' relative to 'Airfield', at O_GimbalBase, in Airfield axes
-    worldc::Twist twist_Airfield_GimbalYaw_;  // twist of 'GimbalYaw' relative to 'Airfield', at O_GimbalYaw, in Airfield axes
-    worldc::Twist twist_Airfield_Camera_;  // twist of 'Camera' relative to 'Airfield', at O_Camera, in Airfield axes
-    worldc::Twist twist_Airfield_Target_;  // twist of 'Target' relative to 'Airfield', at O_Target, in Airfield axes
+    // twist of 'Body' relative to 'Airfield', at O_Body, in Airfield axes
+    worldc::Twist twist_Airfield_Body_;
+    // twist of 'GimbalBase' relative to 'Airfield', at O_GimbalBase, in Airfield axes
+    worldc::Twist twist_Airfield_GimbalBase_;
+    // twist of 'GimbalYaw' relative to 'Airfield', at O_GimbalYaw, in Airfield axes
+    worldc::Twist twist_Airfield_GimbalYaw_;
+    // twist of 'Camera' relative to 'Airfield', at O_Camera, in Airfield axes
+    worldc::Twist twist_Airfield_Camera_;
+    // twist of 'Target' relative to 'Airfield', at O_Target, in Airfield axes
+    worldc::Twist twist_Airfield_Target_;
 };
 
 // The world 'uav_camera': set the inputs, synchronize, query the returned View.

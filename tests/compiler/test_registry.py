@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import re
 
+from compiler.plan_ir import Local
+from compiler.spell import Speller
 import pytest
 
 from conftest import ROOT
@@ -180,7 +182,7 @@ def test_reference_lists_the_declaration_kinds_and_properties():
 # --- the readers are the columns that describe and run print -----------------------------------------
 
 def _spell(reader: Reader, result: str) -> list[str]:
-    """The C++ that reads each column, as the planner prints it today (plan._position_columns)."""
+    """The C++ that reads each column, as the reader describes it: what the plan's columns must spell."""
     base = f"{result}.{reader.method}()" if reader.method else f"{reader.function}({result})" if reader.function else result
     out = []
     for read in reader.reads:
@@ -194,28 +196,18 @@ def _spell(reader: Reader, result: str) -> list[str]:
 @pytest.mark.parametrize("name", list(coordinates.KINDS))
 def test_coordinate_reader_gives_the_position_columns(name):
     reader = coordinates.KINDS[name].reader
-    columns = plan._position_columns("q", "r", name, "")
+    columns = plan._position_columns("q", Local("r"), name, "")
     assert [c.name for c in columns] == [f"q.{r.column}" for r in reader.reads]
     assert [c.unit for c in columns] == [units.SI_UNIT[r.unit] for r in reader.reads]
-    assert [c.expr for c in columns] == _spell(reader, "r")
+    assert [Speller("w").expr(c.read) for c in columns] == _spell(reader, "r")
 
 
 @pytest.mark.parametrize("name", [k for k, o in orientations.KINDS.items() if o.reader is not None])
 def test_orientation_reader_gives_the_orientation_columns(name):
     reader = orientations.KINDS[name].reader
-    columns = plan._orientation_columns("q", "r", name, "")
+    columns = plan._orientation_columns("q", Local("r"), name, "")
     assert [c.name for c in columns] == [f"q.{r.column}" for r in reader.reads]
     assert [c.unit for c in columns] == [units.SI_UNIT[r.unit] for r in reader.reads]
-    assert [c.expr for c in columns] == _spell(reader, "r")
+    assert [Speller("w").expr(c.read) for c in columns] == _spell(reader, "r")
 
 
-def test_plan_tables_agree_with_the_registries():
-    """Until plan.py reads the registries itself: its tables of types, makers and conversions and its
-    SI units are those of the registries and of units.SI_UNIT."""
-    for name, kind in coordinates.KINDS.items():
-        assert (plan.INPUT_TYPES[name], plan.MAKE[name], plan.TO_VEC3[name]) == (kind.runtime_type, kind.maker, kind.to_cartesian)
-    for name, kind in orientations.VALUED.items():
-        assert (plan.INPUT_TYPES[name], plan.MAKE[name]) == (kind.runtime_type, kind.maker)
-    for table in (getattr(plan, "UNIT_OF_KIND", {}), getattr(plan_wind, "UNIT", {})):
-        for kind, unit in table.items():
-            assert units.SI_UNIT[kind] == unit
