@@ -35,7 +35,7 @@ LABEL = {
 PROFILE_STEPS = 10000  # bench/run.sh: --profile=IMPL:10000
 SUPERLINEAR = 1.15  # a growth exponent above this is flagged
 sys.path.insert(0, str(ROOT))
-from compiler.plan import BODY_LIMIT, BLOCK_MEMBERS  # noqa: E402  (how the generated code is split)
+from compiler.plan.planner import BODY_LIMIT, BLOCK_MEMBERS  # noqa: E402  (how the generated code is split)
 
 
 # ---- reading -----------------------------------------------------------------------------------------
@@ -531,7 +531,7 @@ def explain(runs: dict, instructions: dict, lto: dict, top: list, statements: di
         f"({gen / ex:.2f}x) and {ns(rt)} ns for the same hand-written composition on the runtime's math "
         f"({per(ig)}, {per(ie)} and {per(ir)} instructions per step).",
         "",
-        "How the plan gets there (`compiler/plan.py`): a pose is planned as its two parts, the rotation and "
+        "How the plan gets there (`compiler/plan/planner.py`): a pose is planned as its two parts, the rotation and "
         "the position, each a member of its own or nothing at all (the identity, zero). A pure rotation keeps "
         "its parent's origin and a pure translation its parent's axes, so here TankerBody and ReceiverBody "
         "(Euler angles only) share their NED frames' origins, and HoseExit, Drogue and ProbeTip (offsets only) "
@@ -643,10 +643,10 @@ def scale_section(scale: dict, docs: Path) -> str:
         out.append("")
     if all(r.get("stages_gc_on") for r in rows):
         out.append("Compiler stages in process (CPU seconds, after a warm-up that builds the Lark parser and loads the "
-                   "templates), as worldc runs them (Python's cyclic garbage collector off: `compiler/cli.py`) and, "
+                   "templates), as worldc runs them (Python's cyclic garbage collector off: `compiler/cli/commands.py`) and, "
                    "for comparison, with the collector on:")
         out.append("")
-        stages = ["read", "parse", "resolve", "check", "plan", "emit", "total"]
+        stages = ["parse", "resolve", "check", "plan", "emit", "total"]  # parse: read and parse
         body = []
         for r in rows:
             on, off = r["stages_gc_on"], r.get("stages_gc_off") or {}
@@ -683,8 +683,8 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
         if off:
             rest = w["cpu_s"] - off.get("total", 0)
             out.append(f"{n}. **worldc build of {big['frames']:,} frames: {w['cpu_s']:.1f} s CPU, {w['peak_mib']:.0f} MiB.** "
-                       f"In process (collector off, as `compiler/cli.py` runs it): parse {off.get('parse', 0):.2f} s "
-                       f"(`compiler/parse.py`: Lark's LALR parser and indenter in pure Python, about linear), resolve "
+                       f"In process (collector off, as `compiler/cli/commands.py` runs it): parse {off.get('parse', 0):.2f} s "
+                       f"(`compiler/read/parse.py`: Lark's LALR parser and indenter in pure Python, about linear), resolve "
                        f"{off.get('resolve', 0):.2f} s, plan {off.get('plan', 0):.2f} s, emit {off.get('emit', 0):.2f} s; "
                        f"the other {rest:.1f} s of the process are start-up (imports, the Lark grammar, the templates), "
                        "writing the files and freeing the objects at exit. The plan's lazy parts and memo tables take "
@@ -703,7 +703,7 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
             e = math.log(b["gxx"]["cpu_s"] / a["gxx"]["cpu_s"]) / math.log(b["frames"] / a["frames"])
             e_text = f" (exponent {e:.2f} from {a['frames']:,} to {b['frames']:,} frames)"
         out.append(f"{n}. **g++ -O2 of the generated code** (`templates/world.cpp.j2`, `templates/world.hpp.j2`, "
-                   "`compiler/plan.py`): " + "; ".join(cells) + e_text + " (CPU time of all the source files). Three "
+                   "`compiler/plan/planner.py`): " + "; ".join(cells) + e_text + " (CPU time of all the source files). Three "
                    "effects made it super-linear and are avoided: one function per body (`Inputs::Inputs`, "
                    "`View::View`, `View::step` and the checks are split into "
                    f"private member functions of at most {BODY_LIMIT} lines when longer); one class with tens of "
@@ -722,13 +722,13 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
                    "remains is about linear: g++'s per-function pipeline at -O2 (a few milliseconds per query "
                    "function), and per statement about 0.4 ms in the step and 1.5 ms in the constructor. "
                    "`worldc build --sources N` cuts the definitions into N source files of about equal estimated "
-                   "compile time (`compiler/plan_sources.py`), which a parallel build compiles at once: here two, "
+                   "compile time (`compiler/plan/sources.py`), which a parallel build compiles at once: here two, "
                    "one per core. Small worlds are not split: the examples' generated code is one file, with its "
                    "bodies whole.")
         n += 1
         per_query = ", ".join(f"{r['code']['step_compositions'] / max(1, r['queries']):.2f}" for r in rows)
         steps = [r for r in rows if r.get("step")]
-        text = (f"{n}. **Per-step work follows the depth of the trees** (`compiler/plan.py`, `_chain`): compositions "
+        text = (f"{n}. **Per-step work follows the depth of the trees** (`compiler/plan/planner.py`, `_chain`): compositions "
                 f"per step per query: {per_query} at " + ", ".join(f"{r['frames']:,}" for r in rows) +
                 " frames (maximum depth " + ", ".join(str(r["max_depth"]) for r in rows) + "). Each query's path goes "
                 "through the lowest common ancestor of its frames, and the chains from one ancestor are shared by "
@@ -743,14 +743,14 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
         out.append(text)
         n += 1
         reps = ", ".join(f"{r['code']['constant_statements_repeated']:,} of {r['code']['constant_statements']:,}" for r in rows)
-        out.append(f"{n}. **Constants are folded once per frame** (`compiler/plan.py`, `_literal`, `_part`): each fixed "
+        out.append(f"{n}. **Constants are folded once per frame** (`compiler/plan/planner.py`, `_literal`, `_part`): each fixed "
                    "edge's literal is one member, and the same composition of the same parts, reached from two "
                    "ancestors, is one member (constant statements of `View::View` whose computation repeats another's: "
                    f"{reps}).")
         n += 1
     w1, w8, s1, s8 = (wind.get(k) for k in ("wind_query/1", "wind_query/8", "wind/1", "wind/8"))
     if w1 and w8 and s1 and s8:
-        out.append(f"{n}. **Wind queries cost a rotation per field and per step** (`compiler/plan.py`, `_wind_query`): "
+        out.append(f"{n}. **Wind queries cost a rotation per field and per step** (`compiler/plan/planner.py`, `_wind_query`): "
                    f"the query evaluates each field and rotates its wind into the query's axes ({(w8 - w1) / 7:.1f} ns "
                    f"per field here), and each step computes, per field, the point in the field's frame and the "
                    f"rotation between the field's axes and the query's ({(s8 - w8 - s1 + w1) / 7:.1f} ns per field per "

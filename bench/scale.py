@@ -109,29 +109,16 @@ def run_measured(cmd: list[str], timeout: float, cwd: Path | None = None, env: d
 STAGE_PROBE = r"""
 import gc, json, sys, time
 sys.path.insert(0, sys.argv[1])
-from compiler import emit, pipeline
-import compiler.plan
+from compiler import pipeline
 
 clock = time.process_time  # CPU time: the machine may be shared
 
-def timed(stage, times):
-    def run(value, sink):
-        start = clock()
-        result = stage(value, sink)
-        times[stage.__name__.strip("_")] = clock() - start
-        return result
-    return run
-
 def compile_world(path, times):
-    start = clock()
-    result = pipeline.run_stages(path, [timed(s, times) for s in pipeline.STAGES])
-    times["read"] = clock() - start - sum(times.values())
-    start = clock()
-    world_plan = compiler.plan.plan(result.value, "x.world", "worldc build x.world -o OUTPUT_DIR")
-    times["plan"] = clock() - start
-    start = clock()
-    emit.emit_world(world_plan)
-    times["emit"] = clock() - start
+    build = pipeline.Build(path)
+    for stage in pipeline.STAGES:  # read and parse, resolve, check, plan, emit
+        begin = clock()
+        stage.run(build)
+        times[stage.name.split()[-1]] = clock() - begin
 
 compile_world(sys.argv[3], {})  # warm up: builds the Lark parser and the templates (constant costs)
 if sys.argv[4] == "off":

@@ -129,3 +129,17 @@ def render(diagnostic: Diagnostic, source: Source) -> str:
         where = f" ({note.where} {source.path}:{note.span.line}:{note.span.column})" if note.span else ""
         out.append(f"note: {shorten(note.message)}{where}")
     return "\n".join(out)
+
+
+# Exit codes of the command line: 0 success; 1 an error in the user's files (a .world file or a CSV of
+# inputs); 2 bad command-line usage; 3 the environment failed (no C++ compiler, no graphviz); 70 an
+# internal error of worldc itself (a bug: please report it with the input that caused it).
+EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_ENVIRONMENT, EXIT_INTERNAL = 0, 1, 2, 3, 70
+
+
+class UserError(Exception):
+    """A mistake in the user's input that has no place in a .world file (e.g. a CSV column)."""
+
+
+class EnvironmentFailure(Exception):
+    """A tool worldc needs is missing or failed."""

@@ -1,25 +1,52 @@
-"""The pipeline as data: a list of stage functions and the loop that runs them.
+"""The pipeline as data: the five stages, in the order data flows, and the loop that runs them.
 
-read -> parse -> resolve -> check -> plan -> emit. Each stage is a pure function of its input and the
-diagnostics sink; the loop stops after the first stage that reported an error.
+    read and parse -> resolve -> check -> plan -> emit
+    .world file      syntax.File   model.Model   (same)   plan.Plan   {file name: text}
+
+Each stage is a function of the build so far and the diagnostics sink; it fills one field of the
+`Build` and the loop stops after the first stage that reported an error. `worldc check` runs all five
+(emit in memory), `build` writes what emit returns, `describe`, `graph` and `run` stop after plan.
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
-from . import check, emit, parse, plan, resolve
+from . import check, emit, plan, read, resolve
 from .diagnostics import Sink, Source
+from .plan import Plan
+from .read.syntax import File
+from .resolve.model import Model
 
 
 @dataclass
-class Result:
-    source: Source | None
-    sink: Sink | None
-    messages: list[str]  # failures that have no position in the file (cannot read it)
-    value: object  # the output of the last stage that ran
+class Build:
+    """What the stages made of one .world file: each stage's output, None if it did not run or failed."""
+
+    path: str
+    sources: int = 1  # the source files to spread the definitions over (worldc build --sources)
+    source: Source | None = None
+    sink: Sink | None = None
+    messages: list[str] = field(default_factory=list)  # failures without a position in the file (cannot read it)
+    syntax: File | None = None
+    model: Model | None = None
+    checked: bool = False
+    plan: Plan | None = None
+    files: dict[str, str] | None = None
+
+    @property
+    def failed(self) -> bool:
+        return bool(self.messages) or (self.sink is not None and bool(self.sink.errors))
+
+
+@dataclass(frozen=True)
+class Stage:
+    name: str
+    run: Callable[[Build], None]
+    output: str  # the field of Build it fills: the next stages run only if it did
 
 
 def project_root(path: Path) -> Path:
@@ -42,54 +69,64 @@ def relative_to_root(path: Path, root: Path) -> str | None:
         return None
 
 
-def _parse(value, sink):
-    return parse.parse_source(value, sink)
+def _read_and_parse(build: Build) -> None:
+    build.source, build.messages = read.read_source(build.path, None)
+    if build.source is not None:
+        build.sink = Sink(build.source)
+        build.syntax = read.parse_source(build.source, build.sink)
 
 
-def _resolve(value, sink):
-    return resolve.resolve(value, sink)
+def _resolve(build: Build) -> None:
+    build.model = resolve.resolve(build.syntax, build.sink)
 
 
-def _check(value, sink):
-    check.check(value, sink)
-    return value
+def _check(build: Build) -> None:
+    check.check(build.model, build.sink)
+    build.checked = True
 
 
-STAGES = [_parse, _resolve, _check]
-
-
-def run_stages(path: str, stages=STAGES) -> Result:
-    """Read `path` and run the stages until one reports an error."""
-    source, messages = parse.read_source(path, None)
-    if source is None:
-        return Result(None, None, messages, None)
-    sink = Sink(source)
-    value: object = source
-    for stage in stages:
-        value = stage(value, sink)
-        if sink.errors or value is None:
-            return Result(source, sink, [], None)
-    return Result(source, sink, [], value)
-
-
-def plan_world(path: str, sources: int = 1) -> tuple[Result, object]:
-    """Run the checking stages, then plan (over `sources` source files). The banner names the file
-    relative to its project root and not the output folder, so that the same .world gives the same
-    bytes wherever they are written."""
-    result = run_stages(path)
-    if result.value is None:
-        return result, None
-    world_file = Path(path)
+def _plan(build: Build) -> None:
+    """The banner names the file relative to its project root and not the output folder, so that the
+    same .world gives the same bytes wherever they are written."""
+    world_file = Path(build.path)
     source_path = relative_to_root(world_file, project_root(world_file)) or world_file.name
-    regenerate = f"worldc build {source_path} -o OUTPUT_DIR" + (f" --sources {sources}" if sources > 1 else "")
-    return result, plan.plan(result.value, source_path, regenerate, sources)
+    regenerate = f"worldc build {source_path} -o OUTPUT_DIR" + (f" --sources {build.sources}" if build.sources > 1 else "")
+    build.plan = plan.plan(build.model, source_path, regenerate, build.sources)
 
 
-def check_world(path: str) -> Result:
-    """`worldc check`: every stage but the writing of files (the templates are rendered in memory), so
-    that a world that checks also builds. An exception in plan or emit is a bug and is not caught here."""
-    result, world_plan = plan_world(path)
-    if world_plan is not None:
-        emit.emit_world(world_plan)
-        emit.emit_graph(world_plan)
-    return result
+def _emit(build: Build) -> None:
+    build.files = emit.emit_world(build.plan)
+
+
+STAGES = (
+    Stage("read and parse", _read_and_parse, "syntax"),
+    Stage("resolve", _resolve, "model"),
+    Stage("check", _check, "checked"),
+    Stage("plan", _plan, "plan"),
+    Stage("emit", _emit, "files"),
+)
+
+
+def run(path: str, until: str = "emit", sources: int = 1, stages=STAGES) -> Build:
+    """Run the stages on `path`, up to and including `until`, stopping after one that reported an error."""
+    build = Build(path, sources)
+    for stage in stages:
+        stage.run(build)
+        if build.failed or not getattr(build, stage.output) or stage.name == until:
+            break
+    return build
+
+
+def plan_world(path: str, sources: int = 1) -> tuple[Build, Plan | None]:
+    """The stages up to plan (over `sources` source files): the build, and its plan when there was no error."""
+    build = run(path, "plan", sources)
+    return build, None if build.failed else build.plan
+
+
+def check_world(path: str) -> Build:
+    """`worldc check`: every stage, the templates rendered in memory and nothing written, so that a world
+    that checks also builds; the graph too. An exception in plan or emit is a bug and is not caught here."""
+    build = run(path)
+    if build.files is not None:
+        emit.emit_graph(build.plan)
+    return build

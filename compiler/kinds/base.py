@@ -11,8 +11,8 @@ class Component:
     """One value of a coordinate or orientation kind, in the order the file gives them."""
 
     name: str
-    unit: str  # unit kind (compiler/units.py), its SI unit is the unit of the input
-    domain: str  # run-time domain of an input (compiler/domains.py); '' when checked otherwise (a quaternion)
+    unit: str  # unit kind (compiler/kinds/units.py), its SI unit is the unit of the input
+    domain: str  # run-time domain of an input (compiler/kinds/domains.py); '' when checked otherwise (a quaternion)
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from .. import resolve_aero, resolve_frames, resolve_query, resolve_wind
+from ..resolve import aero as resolve_aero
+from ..resolve import frames as resolve_frames
+from ..resolve import query as resolve_query
+from ..resolve import wind as resolve_wind
 
 
 @dataclass(frozen=True)

@@ -410,8 +410,6 @@ void View::step(const Inputs& inputs)
                               p_TankerBody_TankerWake_, p_ECEF_TankerWake_);
     worldc::compose_rotations(R_TankerCarriedNED_TankerBody_, R_TankerBody_TankerWake_,
                               R_TankerCarriedNED_TankerWake_);
-    worldc::rotate(R_TankerCarriedNED_TankerBody_, p_TankerBody_TankerWake_,
-                   p_TankerCarriedNED_TankerWake_);
     worldc::compose_rotations(R_ECEF_ReceiverCarriedNED_, R_ReceiverCarriedNED_ReceiverBody_,
                               R_ECEF_ReceiverBody_);
     worldc::compose_positions(p_ECEF_ReceiverCarriedNED_, R_ECEF_ReceiverBody_,
@@ -451,7 +449,6 @@ void View::step(const Inputs& inputs)
                               p_TankerWake_ProbeTip_);
     worldc::relative_position(R_ECEF_GustAxes_, p_ECEF_GustOrigin_, p_ECEF_ProbeTip_,
                               p_GustAxes_ProbeTip_);
-    worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_ReceiverHDU_, R_TankerBody_ReceiverHDU_);
     worldc::relative_rotation(R_ECEF_TankerBody_, R_ECEF_GustAxes_, R_TankerBody_GustAxes_);
     worldc::relative_rotation(R_ECEF_ReceiverBody_, R_ECEF_GustAxes_, R_ReceiverBody_GustAxes_);
     // twists along the twist tree

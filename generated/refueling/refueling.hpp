@@ -297,8 +297,6 @@ private:
     worldc::Vec3 p_ECEF_TankerWake_;  // position of O_TankerWake relative to O_ECEF, in ECEF axes
     // orientation of 'TankerWake' relative to 'TankerCarriedNED'
     worldc::Mat3 R_TankerCarriedNED_TankerWake_;
-    // position of O_TankerWake relative to O_TankerCarriedNED, in TankerCarriedNED axes
-    worldc::Vec3 p_TankerCarriedNED_TankerWake_;
     worldc::Mat3 R_ECEF_ReceiverBody_;  // orientation of 'ReceiverBody' relative to 'ECEF'
     worldc::Vec3 p_ECEF_ProbeTip_;  // position of O_ProbeTip relative to O_ECEF, in ECEF axes
     worldc::Mat3 R_ECEF_ReceiverHDU_;  // orientation of 'ReceiverHDU' relative to 'ECEF'
@@ -336,8 +334,6 @@ private:
     worldc::Vec3 p_TankerWake_ProbeTip_;
     // position of O_ProbeTip relative to O_GustAxes, in GustAxes axes, through 'ECEF'
     worldc::Vec3 p_GustAxes_ProbeTip_;
-    // orientation of 'ReceiverHDU' relative to 'TankerBody'
-    worldc::Mat3 R_TankerBody_ReceiverHDU_;
     worldc::Mat3 R_TankerBody_GustAxes_;  // orientation of 'GustAxes' relative to 'TankerBody'
     worldc::Mat3 R_ReceiverBody_GustAxes_;  // orientation of 'GustAxes' relative to 'ReceiverBody'
 

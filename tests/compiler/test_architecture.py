@@ -10,7 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from compiler import emit, pipeline, plan_ir, spell
+from compiler import emit, pipeline
+from compiler.emit import spell
+from compiler.plan import ir as plan_ir
 
 ROOT = Path(__file__).resolve().parents[2]
 COMPILER = ROOT / "compiler"
@@ -118,3 +120,93 @@ def test_no_generated_line_is_over_100_columns(tmp_path, sources):
         for name, text in files.items():
             long = [(k, line) for k, line in enumerate(text.splitlines(), start=1) if len(line) > 100]
             assert not long, f"{world.name}: {name}:{long[0][0]}: {len(long[0][1])} columns: {long[0][1][:120]}"
+
+
+def _imports() -> dict[str, set[str]]:
+    """Each module of compiler/ (dotted) and the modules of compiler/ it imports (function-level imports
+    included: a cycle through one is still a cycle of the design)."""
+    modules = {}
+    for path in sorted(COMPILER.rglob("*.py")):
+        parts = path.relative_to(ROOT).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        modules[name] = path
+    graph = {}
+    for name, path in modules.items():
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        edges = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = package.split(".")[: len(package.split(".")) - (node.level - 1)]
+                    target = ".".join(base + (node.module.split(".") if node.module else []))
+                else:
+                    target = node.module or ""
+                for alias in node.names:
+                    candidate = f"{target}.{alias.name}"
+                    edges.add(candidate if candidate in modules else target)
+            elif isinstance(node, ast.Import):
+                edges.update(a.name for a in node.names)
+        graph[name] = {e for e in edges if e in modules and e != name}
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan's algorithm)."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_the_import_graph_has_no_cycle():
+    graph = _imports()
+    # A package re-exports its stage function: an edge from a package to its own modules is not a cycle
+    # of stages, but a module importing its own package's __init__ would make one, so both are kept.
+    assert not _cycles(graph), _cycles(graph)
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": set()}) == [["a", "b", "c"]]
+
+
+def test_the_pipeline_lists_five_stages():
+    assert [s.name for s in pipeline.STAGES] == ["read and parse", "resolve", "check", "plan", "emit"]
+
+
+def test_every_computed_member_is_read(tmp_path):
+    """Planning reads a part only to use it: every constant, composition, relative pose and twist that a
+    world computes is read by a statement or a query (the moving edges are written from the inputs)."""
+    for world in _worlds(tmp_path):
+        _, plan = pipeline.plan_world(str(world))
+        written = {m.name for m in plan.constants + plan.composites + plan.query_members + plan.twists}
+        readers = (plan.constant_init, plan.composite_updates, plan.query_updates, plan.twist_updates,
+                   [q.body for q in plan.queries], [a.per_step for a in plan.aeros], [w.per_step for w in plan.winds])
+        read = set()
+        for statements in readers:
+            for statement in statements:
+                targets = {getattr(statement, "target", None)}
+                read |= {n.name for n in plan_ir.walk(statement) if isinstance(n, plan_ir.Member) and n not in targets}
+        assert written <= read, f"{world.name}: computed and never read: {sorted(written - read)[:10]}"

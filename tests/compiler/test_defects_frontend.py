@@ -15,7 +15,8 @@ import pytest
 
 from conftest import ROOT, WORLDC, run_cli
 
-from compiler import emit, parse, plan  # noqa: E402 (conftest puts the checkout on sys.path)
+from compiler import emit, plan
+from compiler.read import parse  # noqa: E402 (conftest puts the checkout on sys.path)
 
 TIMEOUT = 20  # seconds; every run here but the 10,000-frame ones (60 s) takes about one
 LOCATED = re.compile(r"^(?:.*?):(\d+):(\d+): (error|warning)\[([EW]\d{3})\]", re.M)

@@ -165,7 +165,7 @@ def test_defect9_failed_rename_keeps_the_old_file_and_no_temporary(tmp_path, mon
     def refuse(source, target):
         raise OSError(errno.EIO, "Input/output error", str(target))
 
-    monkeypatch.setattr(emit.os, "replace", refuse)
+    monkeypatch.setattr(emit.files.os, "replace", refuse)
     code, _, err = run_cli("build", UAV, "-o", str(out), "--sources", "2")  # would change uav_camera.cpp
     monkeypatch.undo()
     _assert_user_error(code, err, out / "uav_camera.cpp")

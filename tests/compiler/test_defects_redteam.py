@@ -347,7 +347,7 @@ def test_driver_of_600_queries_compiles_with_clang_pedantic(tmp_path):
 def test_fuzz_world_name_longer_than_a_file_name_is_refused(tmp_path):
     """Found by the fuzzer's long run (seed 2, m5791): a world named by 300 characters passed check, and
     build exited 70 with 'File name too long', since the world's name is its files' name."""
-    from compiler.resolve import MAX_WORLD_NAME
+    from compiler.resolve.resolver import MAX_WORLD_NAME
     for length, code in ((MAX_WORLD_NAME + 1, 1), (300, 1), (MAX_WORLD_NAME, 0)):
         name = "w" * length
         path = tmp_path / "long.world"

@@ -15,7 +15,9 @@ from hypothesis import strategies as st
 
 from conftest import ROOT, run_worldc
 
-from compiler import domains, pipeline, runner
+from compiler import pipeline
+from compiler.cli import runner
+from compiler.kinds import domains
 
 REFUELING = ROOT / "examples" / "refueling.world"
 UAV = ROOT / "examples" / "uav_camera.world"

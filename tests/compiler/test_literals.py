@@ -7,7 +7,7 @@ import math
 from hypothesis import given
 from hypothesis import strategies as st
 
-from compiler import cpp
+from compiler import naming as cpp
 
 
 @given(st.floats(allow_nan=False, allow_infinity=False))

@@ -19,9 +19,10 @@ from pathlib import Path
 import pytest
 
 from conftest import CXX98, ROOT, run_cli
-from compiler import domains, resolve_aero, wind_models
+from compiler.kinds import domains, wind_models
+from compiler.resolve import aero as resolve_aero
 from compiler.kinds import declarations, queries
-from compiler.units import UNITS
+from compiler.kinds.units import UNITS
 
 GRID = ROOT / "examples" / "airfield_wind.grid"
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from compiler import pipeline
-from compiler.spell import Speller
+from compiler.emit.spell import Speller
 
 _SPELL = Speller("w")
 

@@ -11,12 +11,16 @@ from __future__ import annotations
 
 import re
 
-from compiler.plan_ir import Local
-from compiler.spell import Speller
+from compiler import naming
+from compiler.plan.ir import Local
+from compiler.emit.spell import Speller
 import pytest
 
 from conftest import ROOT
-from compiler import domains, plan, plan_wind, resolve, syntax, units
+from compiler.kinds import domains, units
+from compiler.plan import planner as plan, wind as plan_wind
+from compiler.read import syntax
+from compiler.resolve import resolver as resolve
 from compiler.kinds import coordinates, declarations, orientations, queries
 from compiler.kinds.base import Reader
 
@@ -103,7 +107,8 @@ def test_declaration_kinds_are_the_parser_s_keywords_and_complete():
         assert callable(kind.resolver) and kind.called
         assert kind.properties is None or kind.listing or not kind.body
         assert set(kind.repeated) <= set(kind.properties or ())
-    assert set(resolve.DERIVED_NAMES) <= {k.called for k in declarations.KINDS.values()}
+    called = {k.called for k in declarations.KINDS.values()}
+    assert {what for what in ("world", "query", "wind field") if naming.derived(what, "n")} <= called
 
 
 def test_one_si_unit_per_unit_kind():

@@ -19,12 +19,12 @@ import pytest
 
 from conftest import ROOT, run_cli
 
-sys.path.insert(0, str(ROOT / "compiler"))
+sys.path.insert(0, str(ROOT / "compiler" / "resolve"))
 import make_reserved_names  # noqa: E402
 
-from compiler import resolve  # noqa: E402
+from compiler.resolve import resolver as resolve  # noqa: E402
 from compiler.kinds import queries  # noqa: E402
-from compiler.reserved_names import MACROS  # noqa: E402
+from compiler.resolve.reserved_names import MACROS  # noqa: E402
 
 LISTED = ("EDOM", "M_PI", "NAN", "CHAR_BIT", "INT_MAX", "offsetof", "WORLDC_STATUS_HPP", "linux")
 LOCATED = re.compile(r"^.*?:(\d+):(\d+): error\[(E\d{3})\]: (.*)$", re.M)
@@ -41,7 +41,7 @@ def test_the_table_holds_every_macro_of_the_real_headers(real_macros):
     for configuration, names in real_macros.items():
         usable = {n for n in names if resolve.IDENTIFIER.match(n) and "__" not in n}
         missing = sorted(usable - set(MACROS))
-        assert not missing, f"{configuration}: compiler/reserved_names.py misses {missing[:20]}: run /usr/bin/python3 compiler/make_reserved_names.py"
+        assert not missing, f"{configuration}: compiler/resolve/reserved_names.py misses {missing[:20]}: run /usr/bin/python3 compiler/resolve/make_reserved_names.py"
     for name in LISTED:
         assert name in MACROS
     assert any(name in MACROS for name in ("linux", "unix")), "the gnu++98 predefined macros"
@@ -125,7 +125,7 @@ def _accepted(name: str) -> bool:
         return False
     if name in MACROS or name in resolve.GENERATED_NAMES or name in queries.CLAUSES or name == "RootFrame":
         return False
-    from compiler.cpp import RESERVED_WORDS
+    from compiler.naming import RESERVED_WORDS
     return name not in RESERVED_WORDS
 
 
@@ -166,18 +166,18 @@ GLOBAL_LISTED = ("sin", "FILE", "abs", "div_t", "size_t", "printf", "exit", "tm"
 
 def test_the_table_holds_every_global_name_of_the_real_headers():
     """The probe of the real compilers finds no global name that the committed table misses."""
-    from compiler.cpp import RESERVED_WORDS
-    from compiler.reserved_names import GLOBALS
+    from compiler.naming import RESERVED_WORDS
+    from compiler.resolve.reserved_names import GLOBALS
     found = make_reserved_names.global_table(set(MACROS) | RESERVED_WORDS)
     missing = sorted(set(found) - set(GLOBALS))
-    assert not missing, f"compiler/reserved_names.py misses {missing[:20]}: run /usr/bin/python3 compiler/make_reserved_names.py"
+    assert not missing, f"compiler/resolve/reserved_names.py misses {missing[:20]}: run /usr/bin/python3 compiler/resolve/make_reserved_names.py"
     for name in GLOBAL_LISTED:
         assert name in found, name
     assert make_reserved_names.DRIVER not in found.values(), [n for n, w in found.items() if w == make_reserved_names.DRIVER]
 
 
 def test_every_global_name_is_refused_as_a_world_name(tmp_path):
-    from compiler.reserved_names import GLOBALS
+    from compiler.resolve.reserved_names import GLOBALS
     path = tmp_path / "w.world"
     wrong = []
     for name, where in GLOBALS.items():
@@ -208,7 +208,7 @@ def test_global_names_stay_usable_below_the_world(tmp_path):
 
 
 def _near_world_names() -> list[str]:
-    from compiler.reserved_names import GLOBALS
+    from compiler.resolve.reserved_names import GLOBALS
     candidates = set()
     for name in GLOBAL_LISTED + ("split", "Column", "fail", "cos", "sqrt", "strtod", "fopen", "quoted", "invalid", "read_line",
                                  "ptrdiff_t", "time"):

@@ -11,8 +11,8 @@ import math
 import pytest
 
 from compiler import emit, pipeline
-from compiler import plan as plan_module
-from compiler.spell import Speller
+from compiler.plan import planner as plan_module
+from compiler.emit.spell import Speller
 from conftest import run_cli
 
 
@@ -20,7 +20,7 @@ from conftest import run_cli
 def tiny_limits(monkeypatch):
     monkeypatch.setattr(plan_module, "BODY_LIMIT", 5)
     monkeypatch.setattr(plan_module, "BLOCK_MEMBERS", 4)
-    monkeypatch.setattr(plan_module._body, "__defaults__", (5,))
+    monkeypatch.setattr(plan_module._body, "__defaults__", (5, None))
 
 
 def _inputs(example, path):
@@ -77,7 +77,7 @@ def test_split_code_computes_what_unsplit_code_computes(example, tmp_path, monke
     assert code == 0, err
     monkeypatch.setattr(plan_module, "BODY_LIMIT", 5)
     monkeypatch.setattr(plan_module, "BLOCK_MEMBERS", 4)
-    monkeypatch.setattr(plan_module._body, "__defaults__", (5,))
+    monkeypatch.setattr(plan_module._body, "__defaults__", (5, None))
     code, _, err = run_cli("run", str(example), "--inputs", str(inputs), "-o", str(tmp_path / "split.csv"), "--sources", "3")
     assert code == 0, err  # `worldc run` compiles with g++ -std=c++98 -pedantic -Wall -Wextra -Werror
     assert (tmp_path / "split.csv").read_text() == (tmp_path / "whole.csv").read_text()

@@ -1,4 +1,4 @@
-"""compiler/wrap.py: generated C++ wrapped to 100 columns as a person would, changing only whitespace.
+"""compiler/emit/wrap.py: generated C++ wrapped to 100 columns as a person would, changing only whitespace.
 
 The expected layouts are written by hand; the properties are checked against a tokenizer of this file's
 own (not the one of wrap.py), on random C++-like lines and on the generated code of every example."""
@@ -12,7 +12,8 @@ from hypothesis import Phase, given, settings, strategies as st
 
 from conftest import CXX98, EXAMPLES
 from compiler import emit, pipeline
-from compiler.wrap import wrap_cpp
+from compiler.emit import wrap as emit_wrap
+from compiler.emit.wrap import wrap_cpp
 
 _TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\]|\\.)*\'|//[^\n]*|/\*.*?\*/|[A-Za-z_][A-Za-z_0-9]*'
                     r"|[0-9.][0-9A-Za-z_.]*(?:[eE][-+][0-9]+[A-Za-z]*)?|<<=|>>=|::|->|<<|>>|<=|>=|==|!=|&&|\|\|"
@@ -216,8 +217,9 @@ def test_any_width_keeps_the_tokens_and_wraps_to_itself(line, width):
     assert max(len(out) for out in wrapped.split("\n")) <= max(len(line), width)
 
 
-# The generated code of every example, wrapped.
-def _generated() -> dict[str, str]:
+# The generated code of every example, as the templates print it (emit wraps it: not here).
+def _generated(monkeypatch) -> dict[str, str]:
+    monkeypatch.setattr(emit_wrap, "wrap_cpp", lambda text: text)
     files = {}
     for world, sources in [(path, 1) for path in EXAMPLES] + [(EXAMPLES[0], 3)]:
         _, plan = pipeline.plan_world(str(world), sources)
@@ -225,8 +227,8 @@ def _generated() -> dict[str, str]:
     return files
 
 
-def test_generated_code_of_every_example_fits_in_100_columns_once_wrapped():
-    files = _generated()
+def test_generated_code_of_every_example_fits_in_100_columns_once_wrapped(monkeypatch):
+    files = _generated(monkeypatch)
     assert sum(len(_long_lines(text)) for text in files.values()) > 100  # what the issue is about
     for name, text in files.items():
         _same(text, wrap_cpp(text))

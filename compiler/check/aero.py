@@ -1,0 +1,68 @@
+"""Stage 3, check, for aerodynamics: every aero element has surfaces, and every surface's sections make
+a lifting line the method can solve (E340, E341).
+
+Input: `model.Model`; output: diagnostics only. Geometry is in the aero element's axes: x forward, and
+a surface listed from one tip to the other with its lift toward -z (for a wing: from the left tip,
+-y, to the right tip, +y).
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..resolve import model
+from ..diagnostics import Note, Sink
+
+# Below this fraction of its length, a span segment has no extent across x (it lies along the chord).
+_ALONG_X = 1e-6
+# 'wake aligned' and 'shape input' refactorize each step: Eigen's LU of an n x n matrix needs no heap
+# up to about 380 strips (tests/aero/test_no_allocation.cpp); the limit keeps a margin.
+MAX_REBUILT_STRIPS = 360
+# A normal whose z component is below this is vertical (a fin): either listing order is allowed.
+_VERTICAL = math.sin(math.radians(1.0))
+
+
+def aero(world: model.Model, element: model.Aero, sink: Sink) -> None:
+    surfaces = world.surfaces_of(element.name)
+    if not surfaces:
+        sink.error("E340", f"aero element '{element.name}' has no surface", element.span,
+                   Note(f"declare 'surface NAME : {element.name}' with its sections"))
+    strips = sum(s.stations for s in surfaces)
+    rebuilt = "'wake aligned'" if element.wake == "aligned" else next((f"'shape input' (surface '{s.name}')" for s in surfaces if s.shape_input), None)
+    if rebuilt and strips > MAX_REBUILT_STRIPS:
+        sink.error("E341", f"aero element '{element.name}' has {strips} strips; with {rebuilt} it may have at most {MAX_REBUILT_STRIPS}",
+                   element.span, Note(f"the influence matrix is then refactorized in every step, which stays off the heap up to {MAX_REBUILT_STRIPS} strips; use fewer stations"))
+
+
+def surface(surface: model.Surface, sink: Sink) -> None:
+    """The sections of one surface: positive chords, and a span that goes one way, tip to tip."""
+    name = surface.name
+    for section in surface.sections:
+        if not section.chord > 0:
+            sink.error("E341", f"a chord of surface '{name}' is {section.chord:g} m{_where(section)}; chords are positive", section.span)
+    previous = None
+    for first, second in zip(surface.sections, surface.sections[1:]):
+        d = tuple(b - a for a, b in zip(first.point, second.point))
+        length = math.sqrt(sum(c * c for c in d))
+        if length == 0.0:
+            sink.error("E341", f"two consecutive sections of surface '{name}' are at the same point{_where(second)}", second.span,
+                       Note("the first of them", first.span, where="at"))
+            return
+        # Normal of the strip: aft (-x) cross the span direction; it points up (-z) for a wing listed left to right.
+        normal_y, normal_z = d[2] / length, -d[1] / length
+        if math.hypot(normal_y, normal_z) < _ALONG_X:
+            sink.error("E341", f"surface '{name}' runs along x between two sections{_where(second)}: a span needs extent across the flow", second.span)
+            return
+        if normal_z > _VERTICAL:
+            sink.error("E341", f"the span of surface '{name}' is inverted: its sections go toward -y, so its lift would point down{_where(second)}", second.span,
+                       Note("list the sections from the left tip (-y) to the right tip (+y)"))
+            return
+        if previous is not None and sum(a * b for a, b in zip(previous, d)) <= 0.0:
+            sink.error("E341", f"the span of surface '{name}' turns back at a section{_where(first)}", first.span,
+                       Note("sections go one way, from one tip to the other"))
+            return
+        previous = d
+
+
+def _where(section: model.Section) -> str:
+    return f" ({section.where})" if section.where else ""

@@ -1,0 +1,209 @@
+"""Stage 3, check: the rules that need the whole model. Cycles in the pose and twist trees, where WGS-84
+positions and NED orientations have a meaning, constant values in range, and what each query may ask.
+
+Input: `model.Model`; output: diagnostics only (E3xx, E4xx). The plan runs only on a model with no errors,
+so it may assume two acyclic trees rooted at RootFrame.
+"""
+
+from __future__ import annotations
+
+import math
+
+from . import aero as check_aero
+from ..resolve import model
+from ..kinds import coordinates, queries
+from ..diagnostics import Note, Sink
+
+# A constant quaternion is normalized at compile time if its norm is this close to 1 (four printed
+# digits give ~1e-4); further away it is more likely a typo than rounding.
+CONSTANT_QUATERNION_TOLERANCE = 1e-3
+
+
+def check(world: model.Model, sink: Sink) -> None:
+    # The checks below that walk twist chains (E406) run only on acyclic trees: a chain that loops never
+    # ends. A pose cycle is also a twist cycle (defaulted twist parents) even when reported only once.
+    broken = _cycles(world, sink, "pose_parent", "E301", "pose parents")
+    broken |= _cycles(world, sink, "twist_parent", "E302", "twist parents", explicit_only=True)
+    chains = not broken
+    for frame in world.frames:
+        _frame(world, frame, sink)
+    for query in world.queries:
+        _query(world, query, sink)
+        kind = queries.KINDS[query.kind]
+        if kind.twists == "relative_to" and chains:
+            _twists_known(world, f"query '{query.name}'", query.span, sink, query.of, query.relative_to)
+        if kind.twists == "earth":
+            earth = world.earth_frame()
+            if earth is None:
+                sink.error("E323", f"query '{query.name}' needs the Earth-fixed frame that winds are relative to: write 'earth FRAME' in the world block",
+                           query.span, Note("without it, the single frame with 'ellipsoid wgs84' is the Earth frame; this world has none or several"))
+            elif chains:
+                _twists_known(world, f"query '{query.name}'", query.span, sink, query.of, earth)
+        if kind.winds and not world.winds:
+            sink.warning("W501", f"query '{query.name}' asks for the wind of a world without wind fields: it is always zero", query.span)
+    for aero in world.aeros:
+        check_aero.aero(world, aero, sink)
+        earth = world.earth_frame()
+        if earth is None:
+            sink.error("E323", f"aero element '{aero.name}' needs the Earth-fixed frame that winds are relative to: write 'earth FRAME' in the world block",
+                       aero.span, Note("the air velocity at each strip is the wind minus the strip's velocity relative to that frame"))
+        elif chains:
+            _twists_known(world, f"aero element '{aero.name}'", aero.span, sink, aero.name, earth)
+    for surface in world.surfaces:
+        check_aero.surface(surface, sink)
+
+
+def twist_chain(world: model.Model, frame: str) -> list[str]:
+    """`frame` and its twist ancestors, up to and including RootFrame. Only for an acyclic twist tree
+    (check() walks chains only after _cycles found none); a loop here is a bug, reported, not a hang."""
+    chain = [frame]
+    while chain[-1] != model.ROOT:
+        chain.append(world.frame(chain[-1]).twist_parent)
+        if len(chain) > len(world.frames) + 1:
+            raise AssertionError(f"the twist chain of '{frame}' does not end at {model.ROOT}")
+    return chain
+
+
+def twist_lca(world: model.Model, a: str, b: str) -> str:
+    above_b = set(twist_chain(world, b))
+    return next(name for name in twist_chain(world, a) if name in above_b)
+
+
+def _twists_known(world: model.Model, who: str, span, sink: Sink, subject: str, reference: str) -> None:
+    """Every frame between `subject` and `reference` and their common twist ancestor needs its twist
+    (`who` needs it: "query 'q'", "aero element 'A'")."""
+    top = twist_lca(world, subject, reference)
+    for end in (subject, reference):
+        for name in twist_chain(world, end):
+            if name == top:
+                break
+            frame = world.frame(name)
+            for which in ("velocity", "angular_velocity"):
+                if frame.motion_known(which):
+                    continue
+                word = which.replace("_", " ")
+                why = ("its twist parent is not its pose parent" if frame.twist_parent != frame.pose_parent
+                       else f"its {'position' if which == 'velocity' else 'orientation'} is an input")
+                sink.error("E406", f"{who} needs the {word} of '{name}' relative to its twist parent '{frame.twist_parent}', which is not declared ({why})",
+                           span, Note(f"declare '{which} input in FRAME' or '{which} zero' in frame '{name}'", frame.span))
+
+
+def _cycles(world: model.Model, sink: Sink, attribute: str, code: str, what: str, explicit_only: bool = False) -> bool:
+    """Report each cycle once, at the frame of the cycle that comes first in the file; True if there is
+    a cycle. With `explicit_only`, a cycle made only of defaulted twist parents is the pose cycle, already
+    reported (it is still a cycle). Linear: a frame whose chain was already walked is not walked again."""
+    found = False
+    settled: set[str] = {model.ROOT}  # chains known to end (at the root, or in a reported cycle)
+    for frame in world.frames:
+        chain: list[str] = []
+        on_chain: set[str] = set()
+        name = frame.name
+        while name not in settled and name not in on_chain:
+            current = world.frame(name)
+            if current is None:
+                break
+            on_chain.add(name)
+            chain.append(name)
+            name = getattr(current, attribute)
+        settled.update(chain)
+        if name not in on_chain:
+            continue
+        cycle = chain[chain.index(name):]
+        found = True
+        if explicit_only and not any(world.frame(n).twist_parent_given for n in cycle):
+            continue
+        first = min((world.frame(n) for n in cycle), key=lambda f: f.index)
+        start = cycle.index(first.name)
+        ordered = cycle[start:] + cycle[:start]
+        span = first.pose_parent_span if attribute == "pose_parent" else first.twist_parent_span
+        sink.error(code, f"the {what} form a cycle: " + _cycle_text(ordered), span,
+                   Note(f"every chain of {what} must end at {model.ROOT}"))
+    return found
+
+
+# A cycle of more frames is shown by its first and last few, so that its message stays one readable line.
+CYCLE_SHOWN = 12
+
+
+def _cycle_text(ordered: list[str]) -> str:
+    """'A -> B -> C -> A'; a long cycle as 'A -> ... (N more frames) ... -> Z -> A'."""
+    names = ordered + [ordered[0]]
+    if len(ordered) > CYCLE_SHOWN:
+        half = CYCLE_SHOWN // 2
+        names = names[:half] + [f"... ({len(ordered) - CYCLE_SHOWN} more frames) ..."] + names[-half:]
+    return " -> ".join(names)
+
+
+def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
+    parent = world.frame(frame.pose_parent)
+    position = frame.position
+    if position is not None and coordinates.KINDS[position.kind].geodetic and (parent is None or parent.ellipsoid is None):
+        sink.error("E304", f"'position {position.kind}' of '{frame.name}' needs a pose parent with 'ellipsoid wgs84' (an Earth-centred, Earth-fixed frame); '{frame.pose_parent}' is not one",
+                   position.span, Note(f"declare 'ellipsoid wgs84' in '{frame.pose_parent}', or give the position in another coordinate kind",
+                                       parent.span if parent else None))
+    orientation = frame.orientation
+    if orientation is not None and orientation.kind == "ned" and (position is None or position.kind != "wgs84"):
+        sink.error("E303", f"'orientation ned' of '{frame.name}' needs 'position wgs84': north, east and down are defined at a WGS-84 position relative to an Earth-centred, Earth-fixed parent",
+                   orientation.span)
+    if position is not None and position.values is not None:
+        latitude = _latitude(position)
+        if latitude is not None and abs(latitude) > math.pi / 2:
+            sink.error("E310", f"latitude {math.degrees(latitude):.10g} deg of '{frame.name}' is outside [-90, 90] deg", position.span)
+        negative = _negative(position)
+        if negative:
+            sink.error("E310", f"the {negative} of '{frame.name}' is negative", position.span)
+    angular = frame.angular_velocity
+    if angular is not None and angular.kind == "transport_rate":
+        ned = (position is not None and position.kind == "wgs84" and orientation is not None and orientation.kind == "ned")
+        if not ned or frame.twist_parent != frame.pose_parent:
+            sink.error("E315", f"'angular_velocity transport_rate' of '{frame.name}' needs 'position wgs84', 'orientation ned' and the twist parent equal to the pose parent (the ellipsoid frame)",
+                       angular.span)
+        elif frame.velocity is None:
+            sink.error("E315", f"'angular_velocity transport_rate' of '{frame.name}' follows from its velocity over the ellipsoid: declare 'velocity input in FRAME'",
+                       angular.span)
+    if orientation is not None and orientation.kind == "quaternion_wxyz" and orientation.values is not None:
+        norm = math.sqrt(sum(v * v for v in orientation.values))
+        if abs(norm - 1.0) > CONSTANT_QUATERNION_TOLERANCE:
+            sink.error("E310", f"the quaternion of '{frame.name}' has norm {norm:.6g}; a rotation needs norm 1 (within {CONSTANT_QUATERNION_TOLERANCE:g}, then it is normalized)",
+                       orientation.span)
+
+
+def _query(world: model.Model, query: model.Query, sink: Sink) -> None:
+    geodetic = coordinates.KINDS.get(query.representation)
+    if geodetic is not None and geodetic.geodetic:
+        reference = world.frame(query.relative_to)
+        if reference is None or reference.ellipsoid is None:
+            sink.error("E404", f"'as {geodetic.name}' needs a reference frame with 'ellipsoid wgs84'; '{query.relative_to}' is not one",
+                       query.representation_span or query.span)
+        elif query.in_frame != query.relative_to:
+            sink.error("E404", f"'as {geodetic.name}' gives latitude, longitude and height relative to '{query.relative_to}': write 'in {query.relative_to}'",
+                       query.in_span or query.span)
+    if query.at is not None and coordinates.KINDS[query.at.kind].geodetic:
+        subject = world.frame(query.of)
+        if subject is None or subject.ellipsoid is None:
+            sink.error("E404", f"a point 'at {query.at.kind}' needs a frame with 'ellipsoid wgs84' after 'of'; '{query.of}' is not one", query.at.span)
+    if query.at is not None and query.at.values is not None:
+        latitude = _latitude(query.at)
+        if latitude is not None and abs(latitude) > math.pi / 2:
+            sink.error("E310", "latitude outside [-90, 90] deg", query.at.span)
+        negative = _negative(query.at)
+        if negative:
+            sink.error("E310", f"the {negative} of the point of query '{query.name}' is negative", query.at.span)
+
+
+def _latitude(position: model.Coordinates) -> float | None:
+    """The latitude of constant coordinates that have one (its range is checked here, not only at run time)."""
+    for component, value in zip(coordinates.KINDS[position.kind].components, position.values):
+        if component.domain == "latitude":
+            return value
+    return None
+
+
+def _negative(position: model.Coordinates) -> str:
+    """The component of constant coordinates that must not be negative and is, else ''."""
+    kind = coordinates.KINDS[position.kind]
+    if kind.nonnegative:
+        value = dict(zip((c.name for c in kind.components), position.values))[kind.nonnegative]
+        if value < 0:
+            return kind.nonnegative
+    return ""

@@ -1,0 +1,170 @@
+"""`worldc run`: generate a world and its CSV driver, compile them with the system C++ compiler into a
+cache keyed by their content, and run the program over a CSV of inputs.
+
+The cache is $XDG_CACHE_HOME/worldc (default ~/.cache/worldc), one folder per hash of every source
+byte and the compile command, so an unchanged world is compiled once. Output is written to a temporary
+file and moved into place only when the whole run succeeded: bad input changes nothing.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from .. import emit
+from ..diagnostics import EXIT_OK, EXIT_USER, EnvironmentFailure
+
+ROOT = Path(__file__).resolve().parents[2]
+RUNTIME = ROOT / "runtime"
+
+
+def eigen_include() -> str:
+    folder = os.environ.get("WORLDC_EIGEN_INCLUDE", "/usr/include/eigen3")
+    if not (Path(folder) / "Eigen" / "Core").exists():
+        raise EnvironmentFailure(f"Eigen 3 not found in {folder} (install Debian's libeigen3-dev or set WORLDC_EIGEN_INCLUDE)")
+    return folder
+
+
+def compiler() -> str:
+    for candidate in (os.environ.get("CXX"), "c++", "g++"):
+        if candidate and shutil.which(candidate):
+            return candidate
+    raise EnvironmentFailure("no C++ compiler found (install Debian's g++ or set CXX)")
+
+
+def cache_root() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "worldc"
+
+
+def _compile_command() -> list[str]:
+    return [compiler(), "-std=c++98", "-O2", "-pedantic", "-Wall", "-Wextra", "-Werror"]
+
+
+def _atomic_folder(folder: Path, build) -> None:
+    """Build into a temporary folder and move it into place, so that concurrent runs never see half a
+    cache entry; if another run finished first, keep its entry."""
+    try:
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        work = Path(tempfile.mkdtemp(prefix="build-", dir=folder.parent))
+    except OSError as error:
+        raise EnvironmentFailure(f"cannot write the compile cache {folder.parent}: {emit.reason(error)} "
+                                 "(set XDG_CACHE_HOME to a folder you may write)") from None
+    try:
+        try:
+            build(work)
+        except emit.OutputError as error:
+            raise EnvironmentFailure(f"cannot write the compile cache: {error}") from None
+        try:
+            os.replace(work, folder)
+        except OSError:
+            pass
+    finally:
+        if work.exists():
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def _run_compiler(command: list[str]) -> None:
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise EnvironmentFailure("compiling failed (a bug in worldc or a broken compiler):\n" + done.stderr[-4000:])
+
+
+def runtime_archive() -> Path:
+    """The runtime compiled once per content of its sources into a static library in the cache."""
+    files = sorted(p for p in RUNTIME.rglob("*") if p.is_file() and p.suffix in (".hpp", ".cpp"))
+    digest = hashlib.sha256("\0".join(_compile_command() + [eigen_include()]).encode())
+    for path in files:
+        digest.update(str(path.relative_to(RUNTIME)).encode() + b"\0" + path.read_bytes() + b"\0")
+    folder = cache_root() / ("runtime-" + digest.hexdigest()[:32])
+    archive = folder / "libworldc_runtime.a"
+    if archive.exists():
+        return archive
+
+    def build(work: Path) -> None:
+        objects = []
+        for source in (p for p in files if p.suffix == ".cpp"):
+            target = work / (source.stem + ".o")
+            _run_compiler(_compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include(), "-c", str(source), "-o", str(target)])
+            objects.append(str(target))
+        ar = shutil.which("ar")
+        if ar is None:
+            raise EnvironmentFailure("'ar' not found (install Debian's binutils)")
+        _run_compiler([ar, "rcs", str(work / "libworldc_runtime.a"), *objects])
+
+    _atomic_folder(folder, build)
+    return archive
+
+
+def build_program(world_plan) -> Path:
+    """The compiled driver of a world, from the cache when its sources did not change."""
+    files = emit.emit_world(world_plan)
+    files["main.cpp"] = emit.emit_driver(world_plan)
+    archive = runtime_archive()
+    digest = hashlib.sha256(str(archive).encode())
+    for name in sorted(files):
+        digest.update(name.encode() + b"\0" + files[name].encode() + b"\0")
+    folder = cache_root() / digest.hexdigest()[:32]
+    program = folder / "world"
+    if program.exists():
+        return program
+
+    def build(work: Path) -> None:
+        emit.write_files(work, files)
+        sources = [str(work / name) for name in sorted(files) if name.endswith(".cpp")]
+        _run_compiler(_compile_command() + ["-I", str(work), "-I", str(RUNTIME / "include"), "-isystem", eigen_include(),
+                                            *sources, str(archive), "-o", str(work / "world")])
+
+    _atomic_folder(folder, build)
+    return program
+
+
+def check_paths(inputs: Path, output: Path | None) -> None:
+    """Raise emit.OutputError unless the inputs can be read and the output written: before any work."""
+    emit.check_readable(inputs, "the inputs")
+    if output is not None:
+        emit.check_file(output)
+
+
+def run(world_plan, inputs: Path, output: Path | None) -> int:
+    check_paths(inputs, output)
+    # The output's temporary file first: a folder that refuses it (what access() cannot tell) fails
+    # before the compile.
+    # A device or named pipe (`-o /dev/null`) is written into at the end, never renamed over.
+    special = output is not None and emit.is_special(output)
+    # A symbolic link is written through (as build writes), not replaced by the file: the temporary
+    # goes next to the file it names, on the same file system, for the rename.
+    target = Path(os.path.realpath(output)) if output is not None and output.is_symlink() else output
+    target_dir = target.parent if target is not None and not special else Path(tempfile.gettempdir())
+    try:
+        target_dir.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(prefix=".worldc-", suffix=".csv", dir=target_dir)
+    except OSError as error:
+        raise emit.OutputError(output if output is not None else target_dir, emit.reason(error)) from None
+    os.close(handle)
+    try:
+        program = build_program(world_plan)
+        done = subprocess.run([str(program), str(inputs), temporary, str(inputs)], capture_output=True, text=True)
+        sys.stderr.write(done.stderr)
+        if done.returncode == 1:
+            return EXIT_USER
+        if done.returncode != 0:
+            raise EnvironmentFailure(f"the compiled world failed with exit code {done.returncode}")
+        if output is None:
+            sys.stdout.write(Path(temporary).read_text())
+        elif special:
+            emit.write_into(output, Path(temporary).read_bytes())
+        else:
+            try:
+                os.replace(temporary, target)
+            except OSError as error:
+                raise emit.OutputError(output, emit.reason(error)) from None
+        return EXIT_OK
+    finally:
+        if os.path.exists(temporary):
+            os.unlink(temporary)

@@ -1,0 +1,204 @@
+"""Emit: the plan as the text the templates print. Every line of C++ here is spelled by `spell`; the
+templates only lay out these strings (no dispatch on kinds, no indexing, no C++ of their own to decide).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .. import naming as cpp
+from ..plan import ir
+from .spell import Speller
+
+
+@dataclass(frozen=True)
+class Declared:
+    """A declaration line and its comment ('' for none)."""
+
+    text: str
+    comment: str = ""
+
+
+@dataclass(frozen=True)
+class Group:
+    """A titled list of declarations (a section of the View, a struct's fields)."""
+
+    title: str
+    items: tuple[Declared, ...]
+
+
+@dataclass(frozen=True)
+class Definition:
+    """One function definition: its head, the initializer list ('' for none) and its body's lines."""
+
+    head: str
+    initializers: str
+    lines: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class SourceText:
+    name: str
+    data: tuple[tuple[str, ...], ...]  # blocks of the anonymous namespace (empty: none)
+    definitions: tuple[Definition, ...]
+
+
+@dataclass(frozen=True)
+class Column:
+    name: str
+    unit: str
+    description: str
+    expr: str
+    check: str
+
+
+@dataclass(frozen=True)
+class Typed:
+    cpp_type: str
+    name: str
+
+
+@dataclass(frozen=True)
+class Query:
+    """A query as the header, the source and run's driver print it."""
+
+    name: str
+    description: str
+    checked: bool
+    declaration: str  # in the View
+    typedef_line: str  # 'typedef T NAME_type;' ('' for an array query)
+    typedef: str  # NAME_type ('' for an array query)
+    argument_variables: tuple[Typed, ...]  # run: its argument structs
+    argument_columns: tuple[Column, ...]
+    argument_checks: tuple[str, ...]
+    argument_expr: str
+    output_columns: tuple[Column, ...]
+
+
+@dataclass(frozen=True)
+class World:
+    """Everything the world's templates print."""
+
+    world: str
+    namespace: str
+    source_path: str
+    regenerate: str
+    header: str
+    guard: str
+    includes: tuple[str, ...]
+    frames: tuple  # plan.FramePlan (names and summaries only)
+    surfaces: tuple  # plan_aero.SurfacePlan
+    winds: tuple  # plan_wind.WindBinding (names only)
+    wgs84_frames: tuple[str, ...]  # qualified frame types
+    input_groups: tuple[Group, ...]  # title: the struct's name
+    inputs_parts: tuple[str, ...]  # private functions of Inputs
+    queries: tuple[Query, ...]
+    input_columns: tuple[Column, ...]
+    blocks: tuple[Group, ...]  # base classes of the View (title: the class name)
+    private_functions: tuple[Declared, ...]  # the View's private member functions besides step
+    sections: tuple[Group, ...]  # the View's members, declared in it
+    check_parts: tuple[Declared, ...]  # World's private member functions
+    sources: tuple[SourceText, ...]
+
+
+def world(plan) -> World:
+    spell = Speller(plan.namespace)
+
+    def columns(items) -> tuple[Column, ...]:
+        return tuple(Column(c.name, c.unit, c.description, spell.expr(c.read), spell.expr(c.check) if c.check else "")
+                     for c in items)
+
+    queries = tuple(_query(spell, q, columns) for q in plan.queries)
+    groups = tuple(Group(g.frame, tuple(Declared(spell.declaration(f), f.comment) for f in g.fields)) for g in plan.input_groups)
+    blocks = tuple(Group(b.type, tuple(Declared(spell.declaration(m), m.comment) for m in b.members)) for b in plan.member_blocks)
+    sections = tuple(Group(s.title, tuple(Declared(spell.declaration(m), m.comment) for m in s.members))
+                     for s in plan.sections if s.members and not s.blocked)
+    private = [Declared(f"void {p.name}();", f"part {k} of {len(plan.constructor_body.parts)} of the constructor")
+               for k, p in enumerate(plan.constructor_body.parts, start=1)]
+    private += [Declared(f"void {p.name}(const Inputs& inputs);", f"part {k} of {len(plan.step_body.parts)} of step")
+                for k, p in enumerate(plan.step_body.parts, start=1)]
+    check_parts = tuple(Declared(f"void {p.name}(const Inputs& inputs, worldc::Status& status) const;",
+                                 f"part {k} of {len(plan.check_body.parts)} of the checks")
+                        for k, p in enumerate(plan.check_body.parts, start=1))
+    sources = tuple(SourceText(s.name, _data(spell, plan) if s.data else (),
+                               tuple(d for unit in s.units for d in _definitions(spell, plan, unit)))
+                    for s in plan.sources)
+    return World(
+        world=plan.world, namespace=plan.namespace, source_path=plan.source_path, regenerate=plan.regenerate,
+        header=plan.header, guard=cpp.header_guard(plan.world), includes=plan.includes, frames=plan.frames,
+        surfaces=plan.surfaces, winds=plan.winds,
+        wgs84_frames=tuple(spell.type(ir.FrameTag(f.name, qualified=True)) for f in plan.wgs84_frames),
+        input_groups=groups, inputs_parts=tuple(p.name for p in plan.inputs_body.parts), queries=queries,
+        input_columns=columns(plan.input_columns), blocks=blocks, private_functions=tuple(private), sections=sections,
+        check_parts=check_parts, sources=sources)
+
+
+def _query(spell: Speller, q, columns) -> Query:
+    declared = q.typedef or "void"
+    return Query(
+        name=q.name, description=q.description, checked=q.checked,
+        declaration=f"{declared} {q.name}({spell.parameters(q.parameters)}) const;",
+        typedef_line=f"typedef {spell.type(q.return_type)} {q.typedef};" if q.typedef else "",
+        typedef=q.typedef,
+        argument_variables=tuple(Typed(spell.type(v.type), v.name) for v in q.argument_variables),
+        argument_columns=columns(q.argument_columns),
+        argument_checks=tuple(spell.expr(c) for c in q.argument_checks),
+        argument_expr=spell.list(q.arguments),
+        output_columns=columns(q.output_columns))
+
+
+def _data(spell: Speller, plan) -> tuple[tuple[str, ...], ...]:
+    """The anonymous namespace's blocks: each gridded wind's values, then each aero element's sections
+    and the factory that builds its lifting line from them."""
+    blocks = []
+    for w in plan.wind_data:
+        rows = tuple("    " + ", ".join(cpp.double(v) for v in w.data[i:i + 3]) + "," for i in range(0, len(w.data), 3))
+        blocks.append((f"// wind '{w.name}': u, v, w [m/s] per node, x index fastest, then y, then z",
+                       f"const double {w.data_name}[] = {{", *rows, "};"))
+    for a in plan.aeros:
+        lines = []
+        for s in a.surfaces:
+            lines.append(f"// surface '{s.name}': quarter-chord point [m], chord [m], twist [rad], from tip to tip")
+            lines.append(f"const {spell.type(ir.T('Section'))} {s.data_name}[] = {{")
+            for section in s.sections:
+                point = ", ".join(cpp.double(v) for v in section.point)
+                lines.append(f"    {{{{{point}}}, {cpp.double(section.chord)}, {cpp.double(section.twist)}}},")
+            lines.append("};")
+        line = spell.type(ir.T("LiftingLine"))
+        lines += [f"// aero '{a.name}': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift angle [rad]",
+                  f"{line} {a.factory}()", "{", f"    const {spell.type(ir.T('SurfaceSpec'))} surfaces[] = {{"]
+        for s in a.surfaces:
+            values = spell.list((ir.Local(s.data_name), ir.Integer(len(s.sections)), ir.Integer(s.stations), ir.Word("aero", s.spacing),
+                                 ir.Number(s.lift_slope), ir.Number(s.zero_lift_angle)))
+            lines.append(f"        {{{values}}},  // surface '{s.name}'")
+        lines += ["    };", f"    return {line}(surfaces, {len(a.surfaces)}, {spell.expr(ir.Word('aero', a.wake))});", "}"]
+        blocks.append(tuple(lines))
+    return tuple(blocks)
+
+
+def _definitions(spell: Speller, plan, unit) -> list[Definition]:
+    """The definitions of one unit of plan_sources (a function, or the two of World)."""
+    item = unit.item
+    kind = unit.kind
+    if kind == "inputs":
+        return [Definition("Inputs::Inputs()", "", tuple(spell.statements(plan.inputs_body.statements)))]
+    if kind == "view":
+        initializers = ", ".join(f"{member}({spell.expr(value)})" for member, value in plan.initializers)
+        return [Definition("View::View()", initializers, tuple(spell.statements(plan.constructor_body.statements)))]
+    if kind == "query":
+        q = item
+        return [Definition(f"{q.typedef or 'void'} View::{q.name}({spell.parameters(q.parameters)}) const", "",
+                           tuple(spell.statements(q.body)))]
+    if kind == "step":
+        unused = () if plan.step_reads_inputs else ("(void)inputs;",)
+        return [Definition("void View::step(const Inputs& inputs)", "", unused + tuple(spell.statements(plan.step_body.statements)))]
+    if kind == "world":
+        checks = tuple(spell.statements(plan.check_body.statements))
+        return [Definition("World::World()", "", ("view_.step(Inputs());",)),
+                Definition("const View& World::synchronize(const Inputs& inputs, worldc::Status& status)", "",
+                           ("status.clear();", *checks, "if (status.is_ok()) {", "    view_.step(inputs);", "}", "return view_;"))]
+    owner, signature, qualifier = {"inputs_part": ("Inputs", "", ""), "construct_part": ("View", "", ""),
+                                   "step_part": ("View", "const Inputs& inputs", ""),
+                                   "check_part": ("World", "const Inputs& inputs, worldc::Status& status", " const")}[kind]
+    unused = ("(void)inputs;",) if kind == "step_part" and not item.reads_inputs else ()
+    return [Definition(f"void {owner}::{item.name}({signature}){qualifier}", "", unused + tuple(spell.statements(item.statements)))]

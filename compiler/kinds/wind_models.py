@@ -1,0 +1,159 @@
+"""The wind field models the language knows, one entry each: their parameters, the unit kind of each,
+which may be per-step inputs, the alternative sets of parameters that define a field, the runtime class
+and headers, and how a field's parameters become calls of that class (`bind`). Read by `resolve` (to
+check a `wind` declaration), by `plan` (to bind the parameters), by the emitter's spelling (the class and
+the runtime functions and words an entry uses) and by the reference's tables.
+
+Adding a model is adding its entry here, its runtime class, its test and its section of the reference
+(docs/ARCHITECTURE.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from .. import naming
+from ..plan.ir import VEC3, Braced, Call, Declare, Do, Integer, Local, Make, Method, Number, T, Word
+
+
+@dataclass(frozen=True)
+class Parameter:
+    name: str
+    shape: str  # scalar | vector | word | file | integer
+    unit: str  # unit kind of a scalar or of each vector component
+    input: bool  # may be 'input' (set every step)
+    meaning: str
+    words: tuple[str, ...] = ()
+    domain: str = ""  # its entry in domains.DOMAINS, checked at compile time and each step ('' for words, files, integers)
+
+
+@dataclass(frozen=True)
+class WindModel:
+    name: str
+    meaning: str
+    parameters: tuple[Parameter, ...]
+    groups: tuple[tuple[str, ...], ...]  # alternative complete sets; a field gives exactly one
+    cpp_class: str  # the runtime class of a field
+    headers: tuple[tuple[str, ...], ...]  # per group: the runtime headers that declare what its bound code uses
+    # bind(wind, value, field) -> (constructor argument or None, statements): `value(name)` is a parameter
+    # as an expression (a number, or the step's input), `field` the member that holds the field.
+    bind: Callable
+    functions: tuple[str, ...] = ()  # the functions of worldc::wind that its statements call
+    words: tuple[str, ...] = ()  # the named constants of worldc::wind that they use
+    types: tuple[str, ...] = ()  # the types of worldc::wind that they use
+
+    def parameter(self, name: str) -> Parameter | None:
+        return next((p for p in self.parameters if p.name == name), None)
+
+    def group(self, given) -> int:
+        """The index of the alternative set that the given parameter names form (resolve checked there is one)."""
+        return next(i for i, group in enumerate(self.groups) if set(group) <= set(given))
+
+
+def _steady(wind, value, field):
+    given = wind.parameters
+    velocity = value("velocity") if "velocity" in given else Call("wind_from", (value("speed"), value("from_azimuth")))
+    return None, [Do(Method(field, "set", (velocity,)))]
+
+
+def _log_shear(wind, value, field):
+    return None, [Do(Method(field, "set", (value("w20"), value("roughness"), value("to_azimuth"))))]
+
+
+def _gust(wind, value, field):
+    if "design_velocity" in wind.parameters:
+        design = value("design_velocity")
+    else:  # U_ds (EAS) from CS-25.341, as a true velocity
+        design = Call("eas_to_tas", (Call("cs25_design_gust_velocity", (value("reference_velocity"), value("alleviation"), value("gradient"))),
+                                     value("density")))
+    return None, [Do(Method(field, "set", (design, value("gradient"), value("start"), value("direction"))))]
+
+
+def _dryden(wind, value, field):
+    sigma, scale, intensity = (Local(name) for name in naming.dryden_locals(wind.name))
+    return Integer(int(wind.parameters["seed"].values[0]), "unsigned_long"), [
+        Declare(VEC3, sigma.name, value("sigma")), Declare(VEC3, scale.name, value("scale")),
+        Declare(T("DrydenIntensity"), intensity.name, Braced(tuple(Method(v, c) for v in (sigma, scale) for c in "xyz"))),
+        Do(Method(field, "step", (value("time_step"), value("airspeed"), intensity)))]
+
+
+def _vortex_pair(wind, value, field):
+    span = value("span")
+    if "circulation" in wind.parameters:
+        circulation = value("circulation")
+    else:  # M g / (rho V b0)
+        circulation = Call("initial_circulation", (value("mass"), Word("wind", "standard_gravity"), value("density"), value("airspeed"), span))
+    return Word("wind", wind.parameters["profile"].text), [
+        Do(Method(field, "set", (circulation, Call("vortex_spacing", (span,)), value("core_radius"))))]
+
+
+def _bow_wave(wind, value, field):
+    return None, [Do(Method(field, "set", (value("radius"), value("airspeed"))))]
+
+
+def _grid(wind, value, field):
+    grid = wind.grid
+    nx, ny, nz = grid.size
+    return None, [Do(Method(field, "set", (Local(naming.grid_data(wind.name)), Integer(nx), Integer(ny), Integer(nz),
+                                           Make(VEC3, tuple(Number(v) for v in grid.origin)),
+                                           Make(VEC3, tuple(Number(v) for v in grid.spacing)))))]
+
+
+
+MODELS: dict[str, WindModel] = {
+    model.name: model
+    for model in (
+        WindModel("steady", "a constant wind", (
+            Parameter("velocity", "vector", "velocity", True, "components in the field's axes", domain="velocity"),
+            Parameter("speed", "scalar", "velocity", True, "horizontal speed", domain="speed"),
+            Parameter("from_azimuth", "scalar", "angle", True, "direction it blows from, clockwise from x toward y", domain="angle"),
+        ), (("velocity",), ("speed", "from_azimuth")),
+            "worldc::wind::Steady", (("worldc/wind/steady.hpp",), ("worldc/wind/steady.hpp",)), _steady, functions=("wind_from",)),
+        WindModel("log_shear", "MIL-F-8785C logarithmic wind shear above the ground", (
+            Parameter("w20", "scalar", "velocity", True, "wind speed 20 ft above the ground", domain="speed"),
+            Parameter("roughness", "scalar", "length", False, "roughness length z0 (0.15 ft in Category C phases, else 2 ft)", domain="roughness"),
+            Parameter("to_azimuth", "scalar", "angle", True, "direction it blows toward, clockwise from x toward y", domain="angle"),
+        ), (("w20", "roughness", "to_azimuth"),),
+            "worldc::wind::LogShear", (("worldc/wind/log_shear.hpp",),), _log_shear),
+        WindModel("gust", "1-cosine discrete gust of CS-25.341(a), fixed in the air mass", (
+            Parameter("gradient", "scalar", "length", False, "gradient distance H (30 to 350 ft)", domain="distance"),
+            Parameter("direction", "vector", "dimensionless", False, "unit vector of the gust velocity, in the field's axes", domain="unit_component"),
+            Parameter("start", "scalar", "length", False, "x of the gust's front in the field's coordinates", domain="length"),
+            Parameter("design_velocity", "scalar", "velocity", True, "the peak velocity of the air (true airspeed)", domain="velocity"),
+            Parameter("reference_velocity", "scalar", "velocity", True, "U_ref (EAS), for U_ds = U_ref F_g (H/350 ft)^(1/6) (EAS)", domain="speed"),
+            Parameter("alleviation", "scalar", "dimensionless", True, "flight profile alleviation factor F_g", domain="alleviation"),
+            Parameter("density", "scalar", "density", True, "air density, to turn the EAS U_ds into a true velocity", domain="density"),
+        ), (("gradient", "direction", "start", "design_velocity"), ("gradient", "direction", "start", "reference_velocity", "alleviation", "density")),
+            "worldc::wind::OneMinusCosineGust", (("worldc/wind/gust.hpp",), ("worldc/wind/gust.hpp",)), _gust,
+            functions=("eas_to_tas", "cs25_design_gust_velocity")),
+        WindModel("dryden", "Dryden turbulence, MIL-F-8785C / MIL-HDBK-1797", (
+            Parameter("seed", "integer", "dimensionless", False, "seed of the field's own random sequence"),
+            Parameter("time_step", "scalar", "time", True, "time from the previous step to this one", domain="time_step"),
+            Parameter("airspeed", "scalar", "velocity", True, "true airspeed V (frozen turbulence)", domain="speed"),
+            Parameter("sigma", "vector", "velocity", True, "intensities (u, v, w)", domain="speed"),
+            Parameter("scale", "vector", "length", True, "scale lengths (L_u, L_v, L_w)", domain="distance"),
+        ), (("seed", "time_step", "airspeed", "sigma", "scale"),),
+            "worldc::wind::Dryden", (("worldc/wind/dryden.hpp",),), _dryden, types=("DrydenIntensity",)),
+        WindModel("vortex_pair", "the trailing vortex pair of a lifting wing", (
+            Parameter("profile", "word", "", False, "tangential velocity profile", ("hallock_burnham", "lamb_oseen")),
+            Parameter("span", "scalar", "length", False, "wing span b (the cores are (pi/4) b apart)", domain="distance"),
+            Parameter("core_radius", "scalar", "length", False, "radius of the peak tangential velocity", domain="distance"),
+            Parameter("circulation", "scalar", "circulation", True, "circulation of each vortex", domain="circulation"),
+            Parameter("mass", "scalar", "mass", True, "aircraft mass M, for circulation M g / (rho V b0)", domain="mass"),
+            Parameter("airspeed", "scalar", "velocity", True, "true airspeed V", domain="vortex_airspeed"),
+            Parameter("density", "scalar", "density", True, "air density rho", domain="density"),
+        ), (("profile", "span", "core_radius", "circulation"), ("profile", "span", "core_radius", "mass", "airspeed", "density")),
+            "worldc::wind::VortexPair", (("worldc/wind/vortex_pair.hpp",), ("worldc/wind/constants.hpp", "worldc/wind/vortex_pair.hpp")),
+            _vortex_pair, functions=("initial_circulation", "vortex_spacing"), words=("standard_gravity", "hallock_burnham", "lamb_oseen")),
+        WindModel("bow_wave", "a point source at the field's origin (Rankine half-body) moving along +x", (
+            Parameter("radius", "scalar", "length", False, "downstream radius R of the half-body", domain="distance"),
+            Parameter("airspeed", "scalar", "velocity", True, "true airspeed V of the body", domain="speed"),
+        ), (("radius", "airspeed"),),
+            "worldc::wind::PointSource", (("worldc/wind/source.hpp",),), _bow_wave),
+        WindModel("grid", "a 3-D grid of wind vectors from a file, interpolated trilinearly", (
+            Parameter("file", "file", "", False, "the grid file, relative to the .world file"),
+        ), (("file",),),
+            "worldc::wind::Grid", (("worldc/wind/grid.hpp",),), _grid),
+    )
+}

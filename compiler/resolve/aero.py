@@ -1,0 +1,210 @@
+"""Stage 2, resolve, for aerodynamics: `aero NAME : FRAME` elements and their `surface NAME : AERO`
+lifting surfaces, from the syntax tree to `model.Aero`, `model.Frame` and `model.Surface` in SI units.
+
+Called through the declaration registry (kinds/declarations.py) with a `resolve_context.Context`, whose
+readers (values with units, scalars, single words, frame names, property lines) it uses.
+Reports E2xx vocabulary errors, E311 value shapes, E340 structure and E342 section files; the
+geometric rules that need whole surfaces (E341) are in `check`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+from . import model
+from . import frames as resolve_frames
+from ..read import sections
+from ..read import syntax
+from ..diagnostics import Note, suggest
+from ..kinds import coordinates
+from .context import Context
+
+WAKES = ("fixed", "aligned")
+SPACINGS = ("cosine", "uniform")
+REFERENCES = ("quarter_chord", "leading_edge")
+# Defaults where a surface is silent: thin-airfoil lift slope, a symmetric section, and the station count
+# chosen from the convergence study in tests/aero (lift within 0.5% of 2N's).
+DEFAULT_LIFT_SLOPE = 2.0 * math.pi
+DEFAULT_STATIONS = 40
+MAX_STATIONS = 1000
+
+
+def aero(ctx: Context, entry, decl: syntax.Declaration, index: int) -> tuple[model.Frame, model.Aero] | None:
+    """An aero element: the frame it is (constant position and orientation in its parent) and its air."""
+    sink = ctx.sink
+    name = decl.name.text
+    props, ok = ctx.properties(decl, entry.properties, f"aero element '{name}'", entry.listing, repeated=entry.repeated)
+    as_frame = dataclasses.replace(decl, properties=tuple(p for p in decl.properties if p.name.text in ("position", "orientation")))
+    frame = resolve_frames.frame(ctx, entry, as_frame, index)
+    ok = ok and frame is not None
+    for key in ("position", "orientation"):
+        prop = props.get(key)
+        word = next((a for a in prop.args if isinstance(a, syntax.Word) and a.text == "input"), None) if prop else None
+        if word is not None:
+            sink.error("E340", f"the {key} of aero element '{name}' is a constant: the element is fixed in '{decl.parent.text if decl.parent else '?'}'",
+                       word.span, Note("an aero element's origin is the moment reference point, its axes those of the geometry and the results"))
+            ok = False
+    density_prop = props.get("density")
+    density = None
+    if density_prop is None:
+        sink.error("E340", f"aero element '{name}' needs 'density VALUE kg/m^3' or 'density input'", decl.name.span)
+        ok = False
+    else:
+        density = _density(ctx, density_prop)
+        ok = ok and density is not None
+    wake = "fixed"
+    if "wake" in props:
+        word = _choice(ctx, props["wake"], WAKES, "'wake' is fixed (trailing vortices along -x of the element) or aligned (along the mean flow)")
+        ok = ok and word is not None
+        wake = word.text if word else wake
+    if not ok:
+        return None
+    return frame, model.Aero(name, decl.name.span, density, wake, index)
+
+
+def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Surface | None:
+    """A lifting surface: its sections, section properties and strips."""
+    sink = ctx.sink
+    name = decl.name.text
+    aeros = ctx.aeros
+    props, ok = ctx.properties(decl, entry.properties, f"surface '{name}'", entry.listing, repeated=entry.repeated)
+    parent = decl.parent
+    if parent is not None and parent.text not in aeros:
+        hint = suggest(parent.text, list(aeros))
+        notes = [Note(f"did you mean '{hint}'?", aeros[hint].name.span)] if hint else [Note("a surface belongs to an 'aero NAME : FRAME' element")]
+        sink.error("E340", f"'{parent.text}' is not an aero element (parent of surface '{name}')", parent.span, *notes)
+        ok = False
+    if not ok or parent is None:
+        return None
+    reference = "quarter_chord"
+    if "reference" in props:
+        word = _choice(ctx, props["reference"], REFERENCES, "'reference' is quarter_chord or leading_edge: the line the section points lie on")
+        if word is None:
+            return None
+        reference = word.text
+    found = _sections(ctx, decl, props, ctx.attachments)
+    lift_slope = DEFAULT_LIFT_SLOPE
+    if "lift_slope" in props:
+        lift_slope = ctx.scalar(props["lift_slope"], "lift_slope", "section lift slope (per_rad or per_deg)")
+    zero_lift = 0.0
+    if "zero_lift_angle" in props:
+        zero_lift = ctx.scalar(props["zero_lift_angle"], "angle", "zero-lift angle of the sections")
+    stations, stations_span = DEFAULT_STATIONS, None
+    if "stations" in props:
+        stations, stations_span = _stations(ctx, props["stations"])
+    spacing = "cosine"
+    if "spacing" in props:
+        word = _choice(ctx, props["spacing"], SPACINGS, "'spacing' is cosine (clustered toward the tips) or uniform")
+        spacing = word.text if word else None
+    shape_input = False
+    if "shape" in props:
+        word = _choice(ctx, props["shape"], ("input",), "'shape input' makes the sections per-step inputs (deforming geometry); the declared sections are their default")
+        shape_input = word is not None
+        ok = ok and word is not None
+    if not ok or found is None or lift_slope is None or zero_lift is None or stations is None or spacing is None:
+        return None
+    if lift_slope <= 0:
+        sink.error("E310", "'lift_slope' must be positive", props["lift_slope"].args[0].span)
+        return None
+    if reference == "leading_edge":
+        # The quarter-chord point lies a quarter chord aft (-x of the element) of the leading edge.
+        found = [dataclasses.replace(s, point=(s.point[0] - 0.25 * s.chord, s.point[1], s.point[2])) for s in found]
+    geometry = props["geometry"].args[0].text if "geometry" in props else None
+    return model.Surface(name, decl.name.span, parent.text, parent.span, tuple(found), lift_slope, zero_lift,
+                         stations, stations_span, spacing, index, geometry, shape_input)
+
+
+def _choice(ctx: Context, prop: syntax.Property, words, usage: str) -> syntax.Word | None:
+    word = ctx.single_word(prop, usage)
+    if word is not None and word.text not in words:
+        hint = suggest(word.text, list(words))
+        ctx.sink.error("E311", usage, word.span, *([Note(f"did you mean '{hint}'?")] if hint else []))
+        return None
+    return word
+
+
+def _density(ctx: Context, prop: syntax.Property) -> model.WindParameter | None:
+    args = prop.args
+    if len(args) == 1 and isinstance(args[0], syntax.Word) and args[0].text == "input":
+        return model.WindParameter("density", "input", None, None, prop.name.span, args[0].span)
+    value = ctx.scalar(prop, "density", "air density, or 'input'")
+    if value is None:
+        return None
+    if value <= 0:
+        ctx.sink.error("E310", "'density' must be positive", args[0].span)
+        return None
+    return model.WindParameter("density", "constant", (value,), None, prop.name.span, args[0].span)
+
+
+def _stations(ctx: Context, prop: syntax.Property) -> tuple[int | None, syntax.Span | None]:
+    args = prop.args
+    if len(args) != 1 or not isinstance(args[0], syntax.Number) or not args[0].value.is_integer():
+        ctx.sink.error("E311", "'stations' is a whole number: the strips of the surface", args[0].span if args else prop.name.span)
+        return None, None
+    count = args[0].value  # compared before int(): 1e308 would print as a 309-digit whole number
+    if not 2 <= count <= MAX_STATIONS:
+        ctx.sink.error("E341", f"{count:.15g} station{'' if count == 1 else 's'}: a surface has from 2 to {MAX_STATIONS} strips", args[0].span)
+        return None, None
+    return int(count), args[0].span
+
+
+def _sections(ctx: Context, decl: syntax.Declaration, props, attachments) -> list[model.Section] | None:
+    sink = ctx.sink
+    inline = props.get("section", [])
+    geometry = props.get("geometry")
+    if inline and geometry is not None:
+        sink.error("E341", "give the sections either as 'section' lines or in a 'geometry' file, not both", geometry.name.span,
+                   Note("the first section line", inline[0].name.span, where="at"))
+        return None
+    if geometry is not None:
+        args = geometry.args
+        if len(args) != 1 or not isinstance(args[0], syntax.String):
+            sink.error("E311", "'geometry' is a quoted file name, e.g. \"wing.sections\"", args[0].span if args else geometry.name.span)
+            return None
+        path = args[0].text
+        data = attachments.get(path)
+        if isinstance(data, str) or data is None:
+            sink.error("E342", f"cannot read the sections file '{path}': {data or 'not found'}", args[0].span)
+            return None
+        try:
+            rows = sections.parse_sections(data)
+        except sections.SectionError as error:
+            sink.error("E342", f"{path}:{error.line}:{error.column}: {error.message}", args[0].span)
+            return None
+        found = [model.Section(values[:3], values[3], values[4], args[0].span, f"line {line} of \"{path}\"") for line, values in rows]
+    else:
+        found = []
+        for prop in inline:
+            section = _section(ctx, prop)
+            if section is None:
+                return None
+            found.append(section)
+    if len(found) < 2:
+        where = geometry.args[0].span if geometry is not None else (inline[-1].name.span if inline else decl.name.span)
+        sink.error("E341", f"surface '{decl.name.text}' has {len(found)} section{'s' if len(found) != 1 else ''}; it needs at least 2, one at each tip", where,
+                   Note("write 'section (x, y, z) m chord C m twist T deg' lines, from one tip to the other"))
+        return None
+    return found
+
+
+def _section(ctx: Context, prop: syntax.Property) -> model.Section | None:
+    """`section (x, y, z) UNIT chord NUMBER UNIT [twist NUMBER UNIT]`."""
+    usage = "'section' is '(x, y, z) m chord C m', optionally followed by 'twist T deg'"
+    args = list(prop.args)
+    split = next((i for i, a in enumerate(args) if isinstance(a, syntax.Word) and a.text == "chord"), None)
+    if split is None:
+        ctx.sink.error("E311", usage, prop.name.span)
+        return None
+    point = ctx.values(args[:split], prop.name, coordinates.KINDS["cartesian"].pairs, "section point", allow_input=False)
+    rest = args[split:]
+    twist_at = next((i for i, a in enumerate(rest) if isinstance(a, syntax.Word) and a.text == "twist"), len(rest))
+    chord = ctx.scalar(syntax.Property(rest[0], tuple(rest[1:twist_at]), prop.span), "length", "the chord of the section")
+    twist = 0.0
+    if twist_at < len(rest):
+        twist = ctx.scalar(syntax.Property(rest[twist_at], tuple(rest[twist_at + 1:]), prop.span), "angle", "leading edge up, e.g. 'twist -2 deg'")
+    if point is False or point is None or chord is None or twist is None:
+        if point is None:
+            ctx.sink.error("E311", usage, prop.name.span)
+        return None
+    return model.Section(point, chord, twist, prop.span, "")

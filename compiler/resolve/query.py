@@ -1,0 +1,152 @@
+"""Part of stage 2, resolve: `query NAME = KIND of ...` declarations, from the syntax tree to `model.Query`.
+What each kind takes, needs and refuses is its entry in the query registry (kinds/queries.py).
+
+Called through the declaration registry (kinds/declarations.py) with a `resolve_context.Context`.
+Reports E4xx query errors, E204 and E325 unknown frames and wind fields, E3xx point values.
+"""
+
+from __future__ import annotations
+
+from . import model
+from ..read import syntax
+from ..diagnostics import Note, suggest
+from ..kinds import queries
+from .context import Context, article, text
+
+
+def query(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Query | None:
+    """A query: its kind (kinds/queries.py), clauses, frames, point, wind fields and representation."""
+    name = decl.name.text
+    args = list(decl.definition or ())
+    head = args[0]
+    if not isinstance(head, syntax.Word) or head.text not in queries.KINDS:
+        found = text(head)
+        hint = suggest(found, list(queries.KINDS))
+        notes = [Note(f"did you mean '{hint}'?")] if hint else [Note("a query asks for " + ", ".join(queries.KINDS))]
+        ctx.sink.error("E401", f"unknown query '{found}'", head.span, *notes)
+        return None
+    spec = queries.KINDS[head.text]
+    kind = spec.name
+    clauses: dict[str, tuple[syntax.Word, list]] = {}
+    i = 1
+    ok = True
+    while i < len(args):
+        word = args[i]
+        if not isinstance(word, syntax.Word) or word.text not in queries.CLAUSES:
+            found = text(word)
+            hint = suggest(found, list(queries.CLAUSES)) if isinstance(word, syntax.Word) else None
+            notes = [Note(f"did you mean '{hint}'?")] if hint else [Note("clauses are " + ", ".join(queries.CLAUSES))]
+            ctx.sink.error("E402", f"expected a clause of the query, found '{found}'", word.span, *notes)
+            return None
+        j = i + 1
+        if word.text in queries.LIST_CLAUSES:
+            while j < len(args) and not (isinstance(args[j], syntax.Word) and args[j].text in queries.CLAUSES):
+                j += 1
+        elif j < len(args) and not (isinstance(args[j], syntax.Word) and args[j].text in queries.CLAUSES):
+            j += 1
+        if word.text in clauses:
+            ctx.sink.error("E405", f"'{word.text}' is given twice in query '{name}'", word.span, Note("first given here", clauses[word.text][0].span, where="at"))
+            ok = False
+        clauses[word.text] = (word, args[i + 1:j])
+        i = j
+    if not ok:
+        return None
+    for clause, (word, _) in clauses.items():
+        if clause not in spec.allowed:
+            why = spec.refusal(clause)
+            ctx.sink.error("E403", f"{article(kind)} {kind} query takes no '{clause}' clause" + (f": {why}" if why else ""), word.span)
+            ok = False
+    for clause in spec.required:
+        if clause not in clauses:
+            ctx.sink.error("E402", f"query '{name}' needs '{clause} FRAME': " + spec.usage, decl.name.span)
+            ok = False
+    if not ok:
+        return None
+    refs = {}
+    for clause in queries.FRAME_ROLES:
+        if clause not in clauses:
+            continue
+        word, values = clauses[clause]
+        if len(values) != 1 or not isinstance(values[0], syntax.Word):
+            ctx.sink.error("E402", f"'{clause}' is followed by one frame name", values[1].span if len(values) > 1 else word.span)
+            ok = False
+            continue
+        if clause == "of" and spec.subject != "frame":
+            what = spec.subject
+            table = ctx.aeros if what == "aero element" else ctx.surfaces
+            if values[0].text not in table:
+                hint = suggest(values[0].text, sorted(table))
+                notes = [Note(f"did you mean '{hint}'?", table[hint].name.span)] if hint else [Note(f"{article(kind)} {kind} query is of {article(what)} {what}")]
+                ctx.sink.error("E407", f"'{values[0].text}' is not {article(what)} {what} (subject of query '{name}')", values[0].span, *notes)
+                ok = False
+            refs[clause] = values[0]
+            continue
+        role = queries.FRAME_ROLES[clause]
+        if not ctx.frame_ref(values[0], f"{role} of query '{name}'"):
+            ok = False
+        refs[clause] = values[0]
+    at = None
+    points = False
+    if "at" in clauses:
+        word, values = clauses["at"]
+        if spec.points and len(values) == 1 and isinstance(values[0], syntax.Word) and values[0].text == "points":
+            points = True
+        else:
+            at = ctx.coordinates(values, word, f"point of query '{name}'", allow_input=True)
+            ok = ok and at is not None
+    fields = None
+    fields_span = None
+    if "from" in clauses:
+        word, values = clauses["from"]
+        fields_span = word.span
+        if not values:
+            ctx.sink.error("E402", "'from' is followed by the names of wind fields", word.span)
+            ok = False
+        fields = []
+        for value in values:
+            if not isinstance(value, syntax.Word) or value.text not in ctx.winds:
+                found = text(value)
+                hint = suggest(found, sorted(ctx.winds))
+                notes = [Note(f"did you mean '{hint}'?", ctx.winds[hint].name.span)] if hint else []
+                ctx.sink.error("E325", f"unknown wind field '{found}' (in 'from' of query '{name}')", value.span, *notes)
+                ok = False
+            elif value.text in fields:
+                ctx.sink.error("E405", f"'{value.text}' is named twice in 'from'", value.span)
+                ok = False
+            else:
+                fields.append(value.text)
+    representation = spec.representations[0] if spec.representations else ""
+    representation_span = None
+    if "as" in clauses:
+        word, values = clauses["as"]
+        options = spec.representations
+        if len(values) != 1 or not isinstance(values[0], syntax.Word) or values[0].text not in options:
+            bad = values[0] if values else word
+            ctx.sink.error("E403", f"a {kind} query is given 'as' one of " + ", ".join(options), bad.span)
+            ok = False
+        else:
+            representation = values[0].text
+            representation_span = values[0].span
+    if not ok:
+        return None
+    expressed = refs.get("in")
+    reference = refs.get("relative_to") or refs.get("moved_to") or refs["of"]
+    return model.Query(
+        name=name,
+        span=decl.name.span,
+        kind=kind,
+        of=refs["of"].text,
+        of_span=refs["of"].span,
+        at=at,
+        relative_to=reference.text,
+        relative_to_span=reference.span,
+        in_frame=expressed.text if expressed else None,
+        in_span=expressed.span if expressed else None,
+        representation=representation,
+        representation_span=representation_span,
+        fields=tuple(fields) if fields is not None else None,
+        fields_span=fields_span,
+        points=points,
+    )
+
+
