@@ -10,7 +10,7 @@ from __future__ import annotations
 from .. import naming as cpp
 from ..kinds import wind_models
 from ..plan import ir
-from ..kinds import coordinates, orientations
+from ..kinds import coordinates, orientations, queries
 
 # Runtime functions, by vocabulary name.
 _NAMESPACE_OF_FUNCTION = {
@@ -40,6 +40,8 @@ _NAMESPACE_OF_TYPE = {
 }
 TYPES = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_TYPE.items() for name in names}
 TYPES.update({"double": "double", "size": "std::size_t"})
+# The runtime types that query kinds introduce (their registry entries').
+TYPES.update({name: spelled for kind in queries.KINDS.values() for name, spelled in kind.types})
 # The type of an input of a coordinate or orientation kind is named after the kind (its registry entry's).
 TYPES.update({kind.name: kind.runtime_type for kinds in (coordinates.KINDS, orientations.KINDS)
               for kind in kinds.values() if kind.runtime_type})

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .base import Read, Reader
+
 # Every clause, in the order messages list them; `at` and `from` take several words, the others one.
 CLAUSES = ("of", "at", "relative_to", "moved_to", "in", "as", "from")
 LIST_CLAUSES = ("at", "from")
@@ -30,6 +32,15 @@ class QueryKind:
     twists: str = ""  # whose twists must be known (E406): '' none, 'relative_to' of..reference, 'earth' of..Earth frame (E323)
     points: bool = False  # takes 'at points', a run-time array of points of its subject
     winds: bool = False  # reads the wind fields: W501 in a world without any
+    # A quantity of the position family that is not the position itself: the runtime type it returns
+    # (built from the position vector, of O_A or of the `at` point relative to O_B), the clauses whose
+    # frames are that type's arguments, how describe and run read it, and its meaning for the header
+    # ({where}: O_A or the point, {reference}: B).
+    result: str = ""
+    result_frames: tuple[str, ...] = ()
+    reader: Reader | None = None
+    meaning: str = ""
+    types: tuple[tuple[str, str], ...] = ()  # the runtime types it introduces: (vocabulary name, C++ name)
 
     def refusal(self, clause: str) -> str:
         return dict(self.refused)[clause]
@@ -63,6 +74,10 @@ KINDS: dict[str, QueryKind] = {
         _kind("position", "frame", ("of", "at", "relative_to", "in", "as"), ("of", "relative_to", "in"),
               "'position of A [at COORDINATES] relative_to B in C [as cartesian|spherical|cylindrical|wgs84]'", "position",
               representations=("cartesian", "spherical", "cylindrical", "wgs84")),
+        _kind("distance", "frame", ("of", "at", "relative_to"), ("of", "relative_to"),
+              "'distance of A [at COORDINATES] relative_to B'", "position",
+              result="Distance", result_frames=("of", "relative_to"), reader=Reader((Read("", "length", "value", call=True),)),
+              meaning="distance of {where} from O_{reference}", types=(("Distance", "worldc::Distance"),)),
         _kind("orientation", "frame", ("of", "relative_to", "as"), ("of", "relative_to"),
               "'orientation of A relative_to B [as quaternion_wxyz|euler321|matrix]'", "orientation", _AXES_OF_NONE,
               representations=_ORIENTATIONS),

@@ -876,11 +876,13 @@ class _Planner:
             member_blocks=tuple(b for members, block, _ in pose_sections + (twist_section,) for b in _blocks(members, block)),
             sections=tuple(sections),
             initializers=initializers,
+            # Only the step's parts mark an unread argument: the others' reads are not looked at.
             inputs_body=_body([[Assign(Field(Member(g.frame), f.name), Make(f.type)) for f in g.fields] for g in groups] +
-                              [[a] for a in defaults], "initialize", ()),
-            constructor_body=_body(constructor, "construct", ()),
+                              [[a] for a in defaults], "initialize", (), reads=[False] * (len(groups) + len(defaults))),
+            constructor_body=_body(constructor, "construct", (), reads=[False] * len(constructor)),
             step_body=_body(step, "step", (Local("inputs"),), reads=step_reads),
-            check_body=_body([[*c.setup, Do(c.call)] for c in checks], "check", (Local("inputs"), Local("status"))),
+            check_body=_body([[*c.setup, Do(c.call)] for c in checks], "check", (Local("inputs"), Local("status")),
+                             reads=[True] * len(checks)),
             dependencies=tuple(dict.fromkeys([w.parameters["file"].text for w in self.world.winds if "file" in w.parameters]
                                              + [s.geometry for s in self.world.surfaces if s.geometry is not None])),
         )
@@ -995,20 +997,21 @@ class _Planner:
         of_tag, ref_tag = FrameTag(subject), FrameTag(reference)
         name = query.name
         # A note for each part the query reads (reading a part plans it: only those it returns).
-        reads = {"orientation": "R", "pose": "Rp", "position": "Rp" if query.at is not None else "p"}[query.kind]
+        reads = {"orientation": "R", "pose": "Rp", "position": "Rp" if query.at is not None else "p"}[family]
         notes = tuple(Comment(note) for note in (_reuse_note(pose.R, "R", reference, subject) if "R" in reads else "",
                                                  _reuse_note(pose.p, "p", reference, subject) if "p" in reads else "") if note)
-        if query.kind == "orientation":
+        if family == "orientation":
             return_type = T("Orientation", of_tag, ref_tag)
             body = notes + (Return(Make(return_type, (_ONE if pose.R is None else pose.R.expr,))),)
             description = f"orientation of {subject} relative to {reference}"
             return QueryPlan(name, description, return_type, naming.typedef(name), (), body, (), (), (),
                              _orientation_columns(name, Local("r"), query.representation, ""))
+        target = target or reference  # a quantity of the position that has no axes (a distance)
         rotate = self._rotation(target, reference)
         in_tag = FrameTag(target)
         position_type = T("Position", of_tag, ref_tag, in_tag)
         position = _ZERO if pose.p is None else _called(rotate, pose.p.expr)
-        if query.kind == "pose":
+        if family == "pose":
             return_type = T("Pose", of_tag, ref_tag, in_tag)
             rotation = _ONE if pose.R is None else pose.R.expr
             body = notes + (Return(Make(return_type, (Make(position_type, (position,)), Make(T("Orientation", of_tag, ref_tag), (rotation,))))),)
@@ -1016,6 +1019,9 @@ class _Planner:
             columns = (_position_columns(name, Method(Local("r"), "position"), "cartesian", ".position")
                        + _orientation_columns(name, Method(Local("r"), "orientation"), query.representation, ".orientation"))
             return QueryPlan(name, description, return_type, naming.typedef(name), (), body, (), (), (), columns)
+        kind = queries.KINDS[query.kind]
+        if kind.result:
+            return self._quantity_query(query, kind, pose, rotate, notes)
         columns = _position_columns(name, Local("r"), query.representation, "")
         if query.at is None:
             body = notes + (Return(Make(position_type, (position,))),)
@@ -1026,6 +1032,26 @@ class _Planner:
         coordinates, parameters, variables, argument_columns, arguments = self._point(query, subject)
         body = (Return(Make(return_type, (_called(rotate, _applied(pose, coordinates)),))),)
         return QueryPlan(name, description, return_type, naming.typedef(name), parameters, body, variables, argument_columns, arguments, columns)
+
+    def _quantity_query(self, query: model.Query, kind, pose: _Pose, rotate, notes: tuple) -> QueryPlan:
+        """A quantity of the position of O_A (or of the `at` point) relative to O_B that its registry entry
+        describes: its runtime type is built from the position vector in C's axes (B's without `in`)."""
+        subject, reference, name = query.of, query.relative_to, query.name
+        target = query.in_frame or reference
+        parameters, variables, argument_columns, arguments = (), (), (), ()
+        of_tag, where = FrameTag(subject), f"O_{subject}"
+        if query.at is None:
+            value = _ZERO if pose.p is None else _called(rotate, pose.p.expr)
+        else:
+            coordinates, parameters, variables, argument_columns, arguments = self._point(query, subject)
+            of_tag, where = T("PointOf", of_tag), f"a point given in {subject} coordinates ({query.at.kind})"
+            value = _called(rotate, _applied(pose, coordinates))
+        tags = {"of": of_tag, "relative_to": FrameTag(reference), "in": FrameTag(target)}
+        return_type = T(kind.result, *(tags[clause] for clause in kind.result_frames))
+        body = notes + (Return(Make(return_type, (value,))),)
+        description = kind.meaning.format(where=where, reference=reference)
+        return QueryPlan(name, description, return_type, naming.typedef(name), parameters, body, variables, argument_columns,
+                         arguments, _read_columns(name, Local("r"), kind, "", description))
 
     def _motion_query(self, query: model.Query) -> QueryPlan:
         """velocity, angular_velocity and twist of A relative to B, through their common twist ancestor G."""
@@ -1352,7 +1378,7 @@ def _position_comment(frame: model.Frame) -> str:
     return f"of O_{frame.name} relative to {frame.pose_parent}: {units}"
 
 
-def _read_columns(query: str, result, kind, prefix: str) -> tuple[Column, ...]:
+def _read_columns(query: str, result, kind, prefix: str, meaning: str = "") -> tuple[Column, ...]:
     """The columns of a result in the representation `kind` (a coordinate or orientation kind): each read
     of its reader, applied to the result, to a method of it, or to a runtime function of it."""
     reader = kind.reader
@@ -1363,7 +1389,9 @@ def _read_columns(query: str, result, kind, prefix: str) -> tuple[Column, ...]:
             read = Element(base, tuple(Integer(k) for k in r.index))
         else:
             read = Method(base, r.accessor) if r.call else Field(base, r.accessor)
-        columns.append(Column(f"{query}{prefix}.{r.column}", SI_UNIT[r.unit], f"{r.column} ({kind.name})", read))
+        # A quantity of one value is its query's column (r.column ''), the others NAME.COMPONENT.
+        column = f"{query}{prefix}.{r.column}" if r.column else f"{query}{prefix}"
+        columns.append(Column(column, SI_UNIT[r.unit], f"{r.column} ({kind.name})" if r.column else meaning, read))
     return tuple(columns)
 
 

@@ -103,6 +103,18 @@ Geodetic geodetic(const Position<Of, E, E>& position)
     return geodetic_from_ecef(position.xyz());
 }
 
+// The distance [m] of O_Of (or of a point of Of: PointOf<Of>) from O_From: the norm of their offset,
+// which no choice of axes changes.
+template <class Of, class From>
+class Distance {
+public:
+    explicit Distance(const Vec3& offset) : value_(offset.norm()) {}
+    double value() const { return value_; }
+
+private:
+    double value_;
+};
+
 template <class Of, class RelativeTo>
 class Orientation {
 public:
