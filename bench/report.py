@@ -35,7 +35,7 @@ LABEL = {
 PROFILE_STEPS = 10000  # bench/run.sh: --profile=IMPL:10000
 SUPERLINEAR = 1.15  # a growth exponent above this is flagged
 sys.path.insert(0, str(ROOT))
-from compiler.plan.planner import BODY_LIMIT, BLOCK_MEMBERS  # noqa: E402  (how the generated code is split)
+from compiler.plan.records import BODY_LIMIT, BLOCK_MEMBERS  # noqa: E402  (how the generated code is split)
 
 
 # ---- reading -----------------------------------------------------------------------------------------
@@ -728,7 +728,7 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
         n += 1
         per_query = ", ".join(f"{r['code']['step_compositions'] / max(1, r['queries']):.2f}" for r in rows)
         steps = [r for r in rows if r.get("step")]
-        text = (f"{n}. **Per-step work follows the depth of the trees** (`compiler/plan/planner.py`, `_chain`): compositions "
+        text = (f"{n}. **Per-step work follows the depth of the trees** (`compiler/plan/poses.py`, `_chain`): compositions "
                 f"per step per query: {per_query} at " + ", ".join(f"{r['frames']:,}" for r in rows) +
                 " frames (maximum depth " + ", ".join(str(r["max_depth"]) for r in rows) + "). Each query's path goes "
                 "through the lowest common ancestor of its frames, and the chains from one ancestor are shared by "
@@ -743,14 +743,14 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
         out.append(text)
         n += 1
         reps = ", ".join(f"{r['code']['constant_statements_repeated']:,} of {r['code']['constant_statements']:,}" for r in rows)
-        out.append(f"{n}. **Constants are folded once per frame** (`compiler/plan/planner.py`, `_literal`, `_part`): each fixed "
+        out.append(f"{n}. **Constants are folded once per frame** (`compiler/plan/poses.py`, `_literal`, `_part`): each fixed "
                    "edge's literal is one member, and the same composition of the same parts, reached from two "
                    "ancestors, is one member (constant statements of `View::View` whose computation repeats another's: "
                    f"{reps}).")
         n += 1
     w1, w8, s1, s8 = (wind.get(k) for k in ("wind_query/1", "wind_query/8", "wind/1", "wind/8"))
     if w1 and w8 and s1 and s8:
-        out.append(f"{n}. **Wind queries cost a rotation per field and per step** (`compiler/plan/planner.py`, `_wind_query`): "
+        out.append(f"{n}. **Wind queries cost a rotation per field and per step** (`compiler/plan/queries.py`, `_wind_query`): "
                    f"the query evaluates each field and rotates its wind into the query's axes ({(w8 - w1) / 7:.1f} ns "
                    f"per field here), and each step computes, per field, the point in the field's frame and the "
                    f"rotation between the field's axes and the query's ({(s8 - w8 - s1 + w1) / 7:.1f} ns per field per "

@@ -53,28 +53,12 @@ def check(world: model.Model, sink: Sink) -> None:
         check_aero.surface(surface, sink)
 
 
-def twist_chain(world: model.Model, frame: str) -> list[str]:
-    """`frame` and its twist ancestors, up to and including RootFrame. Only for an acyclic twist tree
-    (check() walks chains only after _cycles found none); a loop here is a bug, reported, not a hang."""
-    chain = [frame]
-    while chain[-1] != model.ROOT:
-        chain.append(world.frame(chain[-1]).twist_parent)
-        if len(chain) > len(world.frames) + 1:
-            raise AssertionError(f"the twist chain of '{frame}' does not end at {model.ROOT}")
-    return chain
-
-
-def twist_lca(world: model.Model, a: str, b: str) -> str:
-    above_b = set(twist_chain(world, b))
-    return next(name for name in twist_chain(world, a) if name in above_b)
-
-
 def _twists_known(world: model.Model, who: str, span, sink: Sink, subject: str, reference: str) -> None:
     """Every frame between `subject` and `reference` and their common twist ancestor needs its twist
     (`who` needs it: "query 'q'", "aero element 'A'")."""
-    top = twist_lca(world, subject, reference)
+    top = world.twist_lca(subject, reference)
     for end in (subject, reference):
-        for name in twist_chain(world, end):
+        for name in world.twist_chain(end):
             if name == top:
                 break
             frame = world.frame(name)

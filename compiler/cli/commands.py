@@ -18,8 +18,8 @@ from pathlib import Path
 from .. import emit
 from .. import pipeline
 from .. import naming
-from ..diagnostics import (EXIT_ENVIRONMENT, EXIT_INTERNAL, EXIT_OK, EXIT_USAGE, EXIT_USER, SHOWN, EnvironmentFailure,
-                           UserError, render)
+from ..diagnostics import (EXIT_ENVIRONMENT, EXIT_INTERNAL, EXIT_OK, EXIT_USER, SHOWN, EnvironmentFailure, UserError,
+                           render)
 
 
 

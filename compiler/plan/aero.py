@@ -55,3 +55,4 @@ def bind(element: model.Aero, surfaces: tuple[model.Surface, ...], member: str, 
     # The surfaces' array points at the sections, so it is built in the factory: as namespace-scope data
     # it would be a writable (relocated) object, and the generated code keeps no writable static data.
     return AeroBinding(element.name, member, winds_member, naming.aero_factory(element.name), element.wake, offset, tuple(plans))
+

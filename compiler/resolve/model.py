@@ -228,6 +228,21 @@ class Model:
     def surfaces_of(self, aero: str) -> tuple[Surface, ...]:
         return tuple(s for s in self.surfaces if s.aero == aero)
 
+    def twist_chain(self, frame: str) -> list[str]:
+        """`frame` and its twist ancestors, up to and including RootFrame. Only for an acyclic twist tree
+        (check walks chains only after it found no cycle); a loop here is a bug, reported, not a hang."""
+        chain = [frame]
+        while chain[-1] != ROOT:
+            chain.append(self.by_name[chain[-1]].twist_parent)
+            if len(chain) > len(self.frames) + 1:
+                raise AssertionError(f"the twist chain of '{frame}' does not end at {ROOT}")
+        return chain
+
+    def twist_lca(self, a: str, b: str) -> str:
+        """The lowest common ancestor of two frames in the twist tree (check's and the plan's)."""
+        above_b = set(self.twist_chain(b))
+        return next(name for name in self.twist_chain(a) if name in above_b)
+
     def earth_frame(self) -> str | None:
         """The frame winds are relative to: 'earth FRAME', else the single WGS-84 frame, else None."""
         if self.earth is not None:

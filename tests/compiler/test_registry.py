@@ -18,7 +18,7 @@ import pytest
 
 from conftest import ROOT
 from compiler.kinds import domains, units
-from compiler.plan import planner as plan, wind as plan_wind
+from compiler.plan import queries as plan, wind as plan_wind
 from compiler.read import syntax
 from compiler.resolve import resolver as resolve
 from compiler.kinds import coordinates, declarations, orientations, queries

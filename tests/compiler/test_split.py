@@ -11,7 +11,7 @@ import math
 import pytest
 
 from compiler import emit, pipeline
-from compiler.plan import planner as plan_module
+from compiler.plan import records as plan_module
 from compiler.emit.spell import Speller
 from conftest import run_cli
 
