@@ -59,6 +59,7 @@ AERO_DEFAULT = ("    density 1.2 kg/m^3\n", "    section (0, -5, 0) m  chord 1 m
 QUERY = {
     "pose": "pose of B relative_to E in E",
     "position": "position of B relative_to E in E",
+    "distance": "distance of B relative_to E",
     "orientation": "orientation of B relative_to E",
     "velocity": "velocity of B relative_to E in A",
     "angular_velocity": "angular_velocity of B relative_to E in B",
