@@ -30,7 +30,7 @@ function(worldc_add_world target)
       list(APPEND sources ${out}/${name}_${k}.cpp)
     endforeach()
   endif()
-  file(GLOB compiler_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
+  file(GLOB_RECURSE compiler_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
   file(GLOB template_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/templates/*.j2)
   add_custom_command(
     OUTPUT ${out}/${name}.hpp ${sources}
