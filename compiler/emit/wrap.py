@@ -28,44 +28,73 @@ glued to it (`name(`, `name;`), cannot be broken.
 from __future__ import annotations
 
 import functools
+import itertools
 import re
 
 Token = tuple[str, str]  # (the whitespace before it, its text)
+Layout = tuple[tuple[int, int, int], ...]  # lines, each (its column, its first token, the token after its last)
+Piece = tuple[str, str, tuple[tuple[int, int], ...]]  # an output line: a prefix, then spans of the input joined by a separator
 
 _TOKEN = re.compile(r"""(\s*)("(?:\\.|[^"\\])*"|'(?:\\.|[^'\\])*'|/\*.*?\*/|//.*|[A-Za-z_]\w*"""
                     r"""|\.?\d(?:[eE][+-]|[\w.])*|<<=|>>=|::|->|<<|>>|<=|>=|==|!=|&&|\|\||\+\+|--"""
                     r"""|[-+*/%&|^]=|\S)""")
+_WORD = re.compile(r"\S+")
+_LETTERS = "ABCDFGHIJKLMNOPQRSTUVWXYZabcdfghijklmnopqrstuvwxyz_"
+_SHAPE = bytes.maketrans((_LETTERS + "0123456789").encode(), b"a" * len(_LETTERS) + b"0" * 10)
 _CLOSE = {")": "(", "]": "[", "}": "{", ">": "<"}
+_NAME_START = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_")
 # Binary operators from the lowest precedence to the highest; the first group is assignment.
 _LEVELS = (("=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="), ("||",), ("&&",),
            ("|",), ("^",), ("&",), ("==", "!="), ("<", ">", "<=", ">="), ("<<", ">>"), ("+", "-"),
            ("*", "/", "%"))
+_LEVEL_OF = {op: n for n, level in enumerate(_LEVELS) for op in level}
 _MORE = 8  # indentation of a continuation line after a bracket: twice the 4-space indent
+_BEST = (0, 2)  # the best score a layout of more than one line can have: once seen, stop looking
 
 
 def wrap_cpp(text: str, width: int = 100) -> str:
     """`text` with every line longer than `width` wrapped; deterministic and idempotent."""
     out, macro, block = [], False, False
     for line in text.split("\n"):
+        if len(line) <= width and not (macro or block) and "#" not in line and "/*" not in line:
+            out.append(line)  # most lines, decided without looking further
+            continue
         preprocessor = macro or line.lstrip().startswith("#")
         macro = preprocessor and line.endswith("\\")
         inside = block
-        block = _ends_in_block_comment(line, block)
-        if len(line) <= width or preprocessor or inside or block:
-            out.append(line)
-        else:
-            _lay.cache_clear()
-            out.extend(_wrap_stable(line, width))
+        if block or "/*" in line:
+            block = _ends_in_block_comment(line, block)
+        out.append(line if len(line) <= width or preprocessor or inside or block else _wrap_stable(line, width))
     return "\n".join(out)
 
 
-def _wrap_stable(line: str, width: int) -> list[str]:
-    """The line wrapped, then any piece still too long wrapped again on its own until nothing changes,
-    so that wrapping the output again changes nothing. It ends: each piece holds fewer tokens."""
-    pieces = _wrap_line(line, width)
-    if pieces == [line]:
-        return pieces
-    return [out for piece in pieces for out in (_wrap_stable(piece, width) if len(piece) > width else [piece])]
+def _wrap_stable(line: str, width: int) -> str:
+    """The line wrapped (its lines joined by newlines), then any piece still too long wrapped again on its
+    own until nothing changes, so that wrapping the output again changes nothing. It ends: each piece
+    holds fewer tokens."""
+    template, spans, final = _plan(_shape(line), width)
+    text = template.format(*map(line.__getitem__, spans))
+    if final:
+        return text
+    return "\n".join(_wrap_stable(piece, width) if len(piece) > width else piece for piece in text.split("\n"))
+
+
+def _shape(line: str) -> str:
+    """The line with its letters (but e, E: `1e-9`) made `a` and its digits `0`: the same tokens, widths
+    and spaces, so the same layout. Generated code repeats a few shapes for many names of one length."""
+    return line.encode("ascii").translate(_SHAPE).decode("ascii") if line.isascii() else line
+
+
+@functools.lru_cache(maxsize=1 << 13)
+def _plan(shape: str, width: int) -> tuple[str, tuple[slice, ...], bool]:
+    """How every line of this shape is wrapped: a format of the output lines, the spans of the line that
+    fill it, and whether that is final (no output line too long, or the line left as it is)."""
+    pieces = _wrap_line(shape, width)
+    # The prefixes are spaces and `//`: no brace to escape.
+    template = "\n".join(prefix + sep.join(["{}"] * len(spans)) for prefix, sep, spans in pieces)
+    spans = tuple(slice(a, b) for _, _, spans in pieces for a, b in spans)
+    lines = template.format(*map(shape.__getitem__, spans)).split("\n")
+    return template, spans, lines == [shape] or all(len(line) <= width for line in lines)
 
 
 def _ends_in_block_comment(line: str, block: bool) -> bool:
@@ -79,52 +108,55 @@ def _ends_in_block_comment(line: str, block: bool) -> bool:
 
 
 def _tokens(code: str) -> list[Token]:
-    tokens = [(m.group(1), m.group(2)) for m in _TOKEN.finditer(code)]
-    for (_, text), (space, after) in zip(tokens, tokens[1:] + [(" ", "")]):
-        if text in ('"', "'") or (text, space, after) == ("/", "", "*"):
-            return []  # an unterminated literal or comment: nothing is safe to move
+    tokens = _TOKEN.findall(code)
+    if '"' in code or "'" in code or "/*" in code:
+        for (_, text), (space, after) in zip(tokens, tokens[1:] + [(" ", "")]):
+            if text in ('"', "'") or (text, space, after) == ("/", "", "*"):
+                return []  # an unterminated literal or comment: nothing is safe to move
     return tokens
 
 
-def _wrap_line(line: str, width: int) -> list[str]:
+def _wrap_line(line: str, width: int) -> tuple[Piece, ...]:
     indent = line[:len(line) - len(line.lstrip())]
+    unchanged = ((indent, "", ((len(indent), len(line)),)),)
     tokens = _tokens(line)
     if not tokens or (len(tokens) == 1 and not tokens[0][1].startswith("//")):
-        return [line]
+        return unchanged
     lines = []
     if tokens[-1][1].startswith("//"):  # a comment, alone or after code: wrapped at words above the code
         comment = tokens.pop()[1]
         marker = re.match(r"//[/!]?", comment).group(0)
         if re.search(r"(\\|\?\?/)(\s|$)", comment):
-            return [line]  # a backslash at the end of a comment line would join the next line to it
-        lines = _words(comment[len(marker):].split(), indent + marker, width)
+            return unchanged  # a backslash at the end of a comment line would join the next line to it
+        lines = _words(line, len(line) - len(comment) + len(marker), indent + marker, width)
         if not tokens:
-            return lines
-    layout = _lay(tuple(tokens), len(indent), len(indent), width, True)
-    return lines + [indent + layout[0], *layout[1:]]
+            return tuple(lines)
+    code = _Code(line, tokens, width)
+    layout = code.lay(0, len(tokens), len(indent), len(indent), True)
+    return (*lines, *((" " * col if n else indent, "", ((code.starts[a], code.ends[b - 1]),))
+                      for n, (col, a, b) in enumerate(layout)))
 
 
-def _words(words: list[str], prefix: str, width: int) -> list[str]:
-    """Comment lines `prefix word word...`, as many words as fit; a word too long stays whole."""
-    lines, current = [], prefix
-    for word in words:
-        if current != prefix and len(current) + 1 + len(word) > width:
-            lines.append(current)
-            current = prefix
-        current += " " + word
-    return lines + [current]
+def _words(line: str, start: int, prefix: str, width: int) -> list[Piece]:
+    """Comment lines `prefix word word...` of the words from line[start:], as many as fit; a word too long
+    stays whole."""
+    lines, words, at = [], [], len(prefix)
+    for word in _WORD.finditer(line, start):
+        a, b = word.span()
+        if words and at + 1 + b - a > width:
+            lines.append((prefix + " ", " ", tuple(words)))
+            words, at = [], len(prefix)
+        words.append((a, b))
+        at += 1 + b - a
+    return lines + [(prefix + " " if words else prefix, " ", tuple(words))]
 
 
-def _flat(tokens) -> str:
-    return tokens[0][1] + "".join(space + text for space, text in tokens[1:])
-
-
-def _pairs(tokens) -> dict[int, int]:
+def _pairs(tokens: list[Token]) -> dict[int, int]:
     """Matching brackets: opening index -> closing index. `<` opens a template list only when glued to a
     name (`Position<`), and is forgotten (a comparison) if a bracket closes before its `>`."""
     pairs, stack = {}, []
     for i, (space, text) in enumerate(tokens):
-        if text in "([{" or (text == "<" and not space and i and re.match(r"[A-Za-z_]", tokens[i - 1][1])):
+        if text in "([{" or (text == "<" and not space and i and tokens[i - 1][1][0] in _NAME_START):
             stack.append(i)
         elif text in _CLOSE:
             while stack and tokens[stack[-1]][1] == "<" and text != ">":
@@ -134,120 +166,148 @@ def _pairs(tokens) -> dict[int, int]:
     return pairs
 
 
-def _top(tokens) -> list[int]:
-    """Indices of the tokens outside every bracket pair (the pairs' own brackets included)."""
-    pairs, top, i = _pairs(tokens), [], 0
-    while i < len(tokens):
-        top.append(i)
-        i = pairs[i] + 1 if i in pairs else i + 1
-    return top
+class _Code:
+    """The code of one line, tokenized once. Its parts are ranges of tokens [a, b), laid out as lines
+    (column, a, b): a range's text is a slice of the line and its width a difference of two offsets.
+    Bracket pairs are matched once for the whole line (a part never cuts through a pair); layouts and
+    top-level tokens of the parts are memoized."""
 
+    def __init__(self, line: str, tokens: list[Token], width: int):
+        self.line, self.tokens, self.width = line, tokens, width
+        self.ends = list(itertools.accumulate(len(space) + len(text) for space, text in tokens))
+        self.starts = [end - len(text) for end, (_, text) in zip(self.ends, tokens)]
+        self.pairs = _pairs(tokens)
+        self.layouts: dict[tuple, Layout] = {}
+        self.tops: dict[tuple[int, int], list[int]] = {}
 
-def _split_commas(tokens) -> list[tuple]:
-    """The tokens cut after each top-level comma (an empty last piece is dropped)."""
-    pieces, start = [], 0
-    for i in _top(tokens):
-        if tokens[i][1] == ",":
-            pieces.append(tokens[start:i + 1])
-            start = i + 1
-    return pieces + ([tokens[start:]] if start < len(tokens) else [])
+    def text(self, line: tuple[int, int, int]) -> str:
+        return self.line[self.starts[line[1]]:self.ends[line[2] - 1]]
 
+    def span(self, a: int, b: int) -> int:
+        return self.ends[b - 1] - self.starts[a]
 
-def _score(layout, col: int, width: int) -> tuple[int, int]:
-    """Columns beyond the width in total, then the number of lines: lower is better."""
-    widths = [col + len(layout[0])] + [len(line) for line in layout[1:]]
-    return sum(max(0, w - width) for w in widths), len(layout)
+    def score(self, layout: Layout) -> tuple[int, int]:
+        """Columns beyond the width in total, then the number of lines: lower is better."""
+        ends, starts, width = self.ends, self.starts, self.width
+        return sum(max(0, col + ends[b - 1] - starts[a] - width) for col, a, b in layout), len(layout)
 
+    def top(self, a: int, b: int) -> list[int]:
+        """Indices of the tokens of [a, b) outside every bracket pair (the pairs' own brackets included)."""
+        if (a, b) not in self.tops:
+            top, i = [], a
+            while i < b:
+                top.append(i)
+                i = self.pairs.get(i, i) + 1
+            self.tops[a, b] = top
+        return self.tops[a, b]
 
-@functools.lru_cache(maxsize=None)  # emptied before each line: the layouts of its parts are shared
-def _lay(tokens: tuple, col: int, indent: int, width: int, statement: bool = False) -> tuple[str, ...]:
-    """The tokens laid out from column `col` on a line indented by `indent`: the first line's text
-    (without its indentation), then whole continuation lines. `statement`: they start a statement."""
-    flat = _flat(tokens)
-    if col + len(flat) <= width:
-        return (flat,)
-    pieces = _split_commas(tokens)
-    if len(pieces) > 1:  # a list at the top (`: a(x), b(y)`): break at its commas, after a leading ':'
-        head = ""
-        if tokens[0][1] == ":" and len(pieces[0]) > 1:
-            head, pieces[0] = ":" + tokens[1][0], pieces[0][1:]
-        filled = _fill(pieces, col + len(head), width)
-        return (head + filled[0],) + filled[1:]
-    options, last_resort = [], []
-    top = _top(tokens)
-    pairs = _pairs(tokens)
-    for i in top:
-        if i in pairs and pairs[i] > i + 1:
-            (options if tokens[i][1] in "({" else last_resort).append(_break_list(tokens, i, pairs[i], col, indent, width))
-    for level in _LEVELS:
-        cuts = [i for i in top if 0 < i < len(tokens) - 1 and tokens[i][1] in level and tokens[i][0] and tokens[i + 1][0]]
-        if cuts:
-            options.append(_break_operators(tokens, cuts, level is _LEVELS[0], col, indent, width, statement))
+    def split_commas(self, a: int, b: int) -> list[tuple[int, int]]:
+        """[a, b) cut after each top-level comma (an empty last piece is dropped)."""
+        pieces, start = [], a
+        for i in self.top(a, b):
+            if self.tokens[i][1] == ",":
+                pieces.append((start, i + 1))
+                start = i + 1
+        return pieces + ([(start, b)] if start < b else [])
 
-    def score(layout):
-        return _score(layout, col, width)
-    best = min(options, key=score, default=(flat,))
-    if score(best)[0]:  # only when nothing else fits: templates, indices, any space (after a return type)
-        gaps = [i for i in top if i and tokens[i][0]]
-        if gaps:
-            words = [tokens[a:b] for a, b in zip([0] + gaps, gaps + [len(tokens)])]
-            last_resort.append(_fill(words, indent + _MORE if statement else col, width, first_col=col))
-        best = min([best, *last_resort, (flat,)], key=score)  # unchanged if nothing helps
-    return best
+    def lay(self, a: int, b: int, col: int, indent: int, statement: bool = False) -> Layout:
+        """[a, b) laid out from column `col` on a line indented by `indent`. `statement`: they start one."""
+        key = (a, b, col, indent, statement)
+        if key not in self.layouts:
+            self.layouts[key] = self._lay(a, b, col, indent, statement)
+        return self.layouts[key]
 
+    def _lay(self, a: int, b: int, col: int, indent: int, statement: bool) -> Layout:
+        tokens, pairs = self.tokens, self.pairs
+        flat = ((col, a, b),)
+        if col + self.span(a, b) <= self.width:
+            return flat
+        pieces = self.split_commas(a, b)
+        if len(pieces) > 1:  # a list at the top (`: a(x), b(y)`): break at its commas, after a leading ':'
+            if tokens[a][1] == ":" and pieces[0][1] - a > 1:
+                pieces[0] = (a + 1, pieces[0][1])
+                filled = self.fill(pieces, col + 1 + len(tokens[a + 1][0]))
+                return ((col, a, filled[0][2]),) + filled[1:]
+            return self.fill(pieces, col)
+        top = self.top(a, b)
+        lists = [i for i in top if pairs.get(i, i) > i + 1]
 
-def _break_list(tokens, i: int, j: int, col: int, indent: int, width: int) -> tuple[str, ...]:
-    """The bracket list tokens[i]..tokens[j] broken after its commas; the last item carries the rest."""
-    head = _flat(tokens[:i + 1])
-    items = _split_commas(tokens[i + 1:j])
-    items[-1] = items[-1] + tokens[j:]
-    after = col + len(head)
-    filled = _fill(items, after, width)
-    aligned = (head + filled[0],) + filled[1:]
-    more = indent + _MORE
-    filled = _fill(items, more, width)
-    broken = (head, " " * more + filled[0]) + filled[1:]
-    # Aligned wins a tie only when no argument had to be split (a break at the bracket reads better),
-    # and always for a template list (a type is read as one piece: break it after `<` only if needed).
-    fits = tokens[i][1] == "<" or all(after + len(_flat(item)) <= width for item in items)
-    return min((aligned, broken) if fits else (broken, aligned), key=lambda layout: _score(layout, col, width))
+        def options():  # made one at a time: the first of the best score wins, none can beat _BEST
+            for i in lists:
+                if tokens[i][1] in "({":
+                    yield self.break_list(a, i, b, col, indent)
+            cuts: dict[int, list[int]] = {}
+            for i in top:
+                level = _LEVEL_OF.get(tokens[i][1])
+                if level is not None and a < i < b - 1 and tokens[i][0] and tokens[i + 1][0]:
+                    cuts.setdefault(level, []).append(i)
+            for level in sorted(cuts):
+                yield self.break_operators(a, b, cuts[level], level == 0, col, indent, statement)
+        best = self.first_best(options(), flat)
+        if self.score(best)[0]:  # only when nothing else fits: templates, indices, any space (after a return type)
+            last_resort = [self.break_list(a, i, b, col, indent) for i in lists if tokens[i][1] not in "({"]
+            gaps = [i for i in top if i > a and tokens[i][0]]
+            if gaps:
+                words = list(zip([a] + gaps, gaps + [b]))
+                last_resort.append(self.fill(words, indent + _MORE if statement else col, first_col=col))
+            best = min([best, *last_resort, flat], key=self.score)  # unchanged if nothing helps
+        return best
 
+    def first_best(self, layouts, default: Layout) -> Layout:
+        """The first layout of the lowest score (`default` if there is none), looking no further than _BEST."""
+        best, best_score = default, None
+        for layout in layouts:
+            score = self.score(layout)
+            if best_score is None or score < best_score:
+                best, best_score = layout, score
+                if score == _BEST:
+                    break
+        return best
 
-def _break_operators(tokens, cuts: list[int], assignment: bool, col: int, indent: int, width: int,
-                     statement: bool) -> tuple[str, ...]:
-    """Broken after an assignment (the right side indented 8 more), or before each operator of one level,
-    the operands aligned with the first (indented 8 more in a statement, not to look like the next one)."""
-    if assignment:
-        more = indent + _MORE
-        rest = _lay(tokens[cuts[0] + 1:], more, more, width)
-        return (_flat(tokens[:cuts[0] + 1]), " " * more + rest[0]) + rest[1:]
-    items = [tokens[a:b] for a, b in zip([0] + cuts, cuts + [len(tokens)])]
-    return _fill(items, indent + _MORE if statement else col, width, first_col=col)
+    def break_list(self, a: int, i: int, b: int, col: int, indent: int) -> Layout:
+        """The bracket list from tokens[i] to its pair broken after its commas; the last item carries the rest."""
+        items = self.split_commas(i + 1, self.pairs[i])
+        items[-1] = (items[-1][0], b)
+        after, more = col + self.span(a, i + 1), indent + _MORE
 
+        def aligned() -> Layout:
+            filled = self.fill(items, after)
+            return ((col, a, filled[0][2]),) + filled[1:]
 
-def _fill(items, col: int, width: int, first_col: int | None = None) -> tuple[str, ...]:
-    """Items left to right, as many on a line as fit, continuation lines starting at `col`; an item too
-    long for a line of its own is laid out in turn. The first line starts at `first_col` (default `col`)."""
-    lines, current, at = [], None, col if first_col is None else first_col
+        def broken() -> Layout:
+            return ((col, a, i + 1),) + self.fill(items, more)
+        # Aligned wins a tie only when no argument had to be split (a break at the bracket reads better),
+        # and always for a template list (a type is read as one piece: break it after `<` only if needed).
+        fits = self.tokens[i][1] == "<" or all(after + self.span(*item) <= self.width for item in items)
+        return self.first_best((layout() for layout in ((aligned, broken) if fits else (broken, aligned))), ())
 
-    def push(text: str) -> None:  # the first line is relative to first_col, the others are whole lines
-        lines.append(text if not lines else " " * col + text)
+    def break_operators(self, a: int, b: int, cuts: list[int], assignment: bool, col: int, indent: int,
+                        statement: bool) -> Layout:
+        """Broken after an assignment (the right side indented 8 more), or before each operator of one level,
+        the operands aligned with the first (indented 8 more in a statement, not to look like the next one)."""
+        if assignment:
+            more = indent + _MORE
+            return ((col, a, cuts[0] + 1),) + self.lay(cuts[0] + 1, b, more, more)
+        items = list(zip([a] + cuts, cuts + [b]))
+        return self.fill(items, indent + _MORE if statement else col, first_col=col)
 
-    for item in items:
-        text = _flat(item)
-        if current is not None and at + len(current) + len(item[0][0]) + len(text) <= width:
-            current += item[0][0] + text
-            continue
+    def fill(self, items: list[tuple[int, int]], col: int, first_col: int | None = None) -> Layout:
+        """Items left to right, as many on a line as fit, continuation lines starting at `col`; an item too
+        long for a line of its own is laid out in turn. The first line starts at `first_col` (default `col`)."""
+        ends, starts, width = self.ends, self.starts, self.width
+        lines, current, at = [], None, col if first_col is None else first_col
+        for a, b in items:
+            if current is not None and at + ends[b - 1] - starts[current] <= width:
+                last = b
+                continue
+            if current is not None:
+                lines.append((at, current, last))
+                at = col
+            if at + ends[b - 1] - starts[a] <= width or b - a == 1:
+                current, last = a, b
+            else:
+                lines.extend(self.lay(a, b, at, at))
+                current, at = None, col
         if current is not None:
-            push(current)
-            at = col
-        if at + len(text) <= width or len(item) == 1:
-            current = text
-        else:
-            sub = _lay(tuple(item), at, at, width)
-            push(sub[0])
-            lines.extend(sub[1:])
-            current, at = None, col
-    if current is not None:
-        push(current)
-    return tuple(lines)
+            lines.append((at, current, last))
+        return tuple(lines)

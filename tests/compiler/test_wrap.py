@@ -6,7 +6,9 @@ own (not the one of wrap.py), on random C++-like lines and on the generated code
 from __future__ import annotations
 
 import re
+import string
 import subprocess
+import time
 
 from hypothesis import Phase, given, settings, strategies as st
 
@@ -215,6 +217,41 @@ def test_any_width_keeps_the_tokens_and_wraps_to_itself(line, width):
     assert _tokens(wrapped) == _tokens(line)
     assert wrap_cpp(wrapped, width) == wrapped
     assert max(len(out) for out in wrapped.split("\n")) <= max(len(line), width)
+
+
+_ROT13 = str.maketrans(string.ascii_letters, string.ascii_lowercase[13:] + string.ascii_lowercase[:13]
+                       + string.ascii_uppercase[13:] + string.ascii_uppercase[:13])
+
+
+def _renamed(text: str) -> str:
+    """Every name (a word starting with a letter, in code, literals and comments) spelt otherwise, same length."""
+    return re.sub(r"(?<!\w)[A-Za-z_]\w*", lambda name: name.group(0).translate(_ROT13), text)
+
+
+@settings(max_examples=100, deadline=None, phases=_PHASES)
+@given(st.lists(_LINES, min_size=1, max_size=3).map("\n".join))
+def test_names_of_the_same_length_are_laid_out_alike(text):
+    """A layout depends on the lengths of the names, not on their letters (wrap_cpp finds it once for
+    all the lines of one shape)."""
+    assert wrap_cpp(_renamed(text)) == _renamed(wrap_cpp(text))
+
+
+def test_the_long_lines_of_a_large_world_wrap_in_a_fraction_of_a_second():
+    """The defect: wrapping the 88,000 long lines of a 10,000-frame world took 7 s of CPU, half of its
+    build; these 21,000 lines, a few statements repeated for other names as a large world prints them,
+    took 1 s. Now about 0.04 s: 0.3 s leaves room for a loaded machine."""
+    kinds = ["    worldc::compose_positions(p_Root_Frame{0}_, R_Root_Frame{0}_Parent_, p_Frame{0}_Parent_, "
+             "p_Root_Frame{0}_Leaf_);",
+             "    worldc::PositionOf{0} p_Root_Frame{0}_;  // position of Frame{0} relative to Root, in Frame{0} axes "
+             "(constant)",
+             '    worldc::check_within(inputs.Frame{0}.position.x, -1000000.0, 1000000.0, "Frame{0}", "position.x", '
+             '"[-1e6, 1e6] m", status);']
+    text = "\n".join(kind.format(n) for n in range(7000) for kind in kinds)
+    assert len(_long_lines(text)) == 21000
+    start = time.process_time()
+    wrapped = wrap_cpp(text)
+    assert time.process_time() - start < 0.3
+    _same(text, wrapped)
 
 
 # The generated code of every example, as the templates print it (emit wraps it: not here).
