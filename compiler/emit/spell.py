@@ -92,7 +92,10 @@ class Speller:
 
     # --- expressions ---------------------------------------------------------------------------------
     def expr(self, node) -> str:
-        return self._spellers[type(node)](self, node)
+        kind = type(node)
+        if kind is ir.Member or kind is ir.Local:  # most nodes: no call
+            return node.name
+        return self._spellers[kind](self, node)
 
     def _call(self, node) -> str:
         return f"{FUNCTIONS[node.function]}({self.list(node.args)})"
@@ -134,7 +137,7 @@ class Speller:
         return text
 
     def list(self, nodes) -> str:
-        return ", ".join(self.expr(n) for n in nodes)
+        return ", ".join([self.expr(n) for n in nodes])
 
     # --- statements ----------------------------------------------------------------------------------
     def statement(self, node) -> list[str]:
@@ -152,7 +155,7 @@ class Speller:
         kind = type(node)
         if kind is ir.Store:
             call = node.call
-            return f"{FUNCTIONS[call.function]}({self.list((*call.args, node.target))});"
+            return f"{FUNCTIONS[call.function]}({self.list(call.args)}, {self.expr(node.target)});"
         if kind is ir.Assign:
             return f"{self.expr(node.target)} {node.op}= {self.expr(node.value)};"
         if kind is ir.Do:

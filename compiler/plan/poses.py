@@ -140,16 +140,22 @@ class PosePlanning:
             waiting[k] = len(reads)
             for name in reads:
                 readers[index[name]].append(k)
-        ready = [(self.keys[m.name], k) for k, m in enumerate(members) if not waiting[k]]
+        # Each member's place among the keys, once: the heap then compares numbers, not tuples.
+        keys = [self.keys[m.name] for m in members]
+        rank = [0] * len(members)
+        for place, k in enumerate(sorted(range(len(members)), key=keys.__getitem__)):
+            rank[k] = place
+        ready = [rank[k] for k in range(len(members)) if not waiting[k]]
         heapq.heapify(ready)
+        by_rank = sorted(range(len(members)), key=rank.__getitem__)
         order = []
         while ready:
-            _, k = heapq.heappop(ready)
+            k = by_rank[heapq.heappop(ready)]
             order.append(k)
             for reader in readers[k]:
                 waiting[reader] -= 1
                 if not waiting[reader]:
-                    heapq.heappush(ready, (self.keys[members[reader].name], reader))
+                    heapq.heappush(ready, rank[reader])
         assert len(order) == len(members), "a cycle among the members of a section"
         return [members[k] for k in order], [statements[k] for k in order]
 
@@ -239,8 +245,9 @@ class PosePlanning:
                 members, updates, comment_end = self.composites, self.composite_updates, ""
             else:
                 members, updates, comment_end = self.query_members, self.query_updates, ""
-            key = (0, self._position(frames[1]), self._position(frames[0]), "R" if type_ == MAT3 else "p", operation,
-                   tuple((self._position(i.frames[1]), self._position(i.frames[0])) for i in inputs))
+            place = self.positions.get
+            key = (0, place(frames[1], -1), place(frames[0], -1), "R" if type_ == MAT3 else "p", operation,
+                   tuple([(place(i.frames[1], -1), place(i.frames[0], -1)) for i in inputs]))
             name = self._member(members, type_, naming.pose_part(type_ == MAT3, *frames),
                                 comment + comment_end, key)
             updates.append(statement(name))
