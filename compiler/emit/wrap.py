@@ -231,16 +231,21 @@ class _Code:
             return self.fill(pieces, col)
         top = self.top(a, b)
         lists = [i for i in top if pairs.get(i, i) > i + 1]
+        cuts: dict[int, list[int]] = {}  # the operators at the top, by level
+        for i in top:
+            level = _LEVEL_OF.get(tokens[i][1])
+            if level is not None and a < i < b - 1 and tokens[i][0] and tokens[i + 1][0]:
+                cuts.setdefault(level, []).append(i)
+        # Of the lists followed by an operator only the last is broken (`f(a, b) * s`): the last item of
+        # another would carry calls broken in turn, each at its own column, and a long sum of calls takes
+        # minutes; a sum of calls breaks before its operators.
+        calls = [i for i in lists if tokens[i][1] in "({"]
+        last_cut = max((cut for level in cuts.values() for cut in level), default=a)
 
-        def options():  # made one at a time: the first of the best score wins, none can beat _BEST
-            for i in lists:
-                if tokens[i][1] in "({":
+        def options():  # made one at a time: the first of the best score wins, none beats _BEST
+            for i in calls:
+                if pairs[i] > last_cut or i == calls[-1]:
                     yield self.break_list(a, i, b, col, indent)
-            cuts: dict[int, list[int]] = {}
-            for i in top:
-                level = _LEVEL_OF.get(tokens[i][1])
-                if level is not None and a < i < b - 1 and tokens[i][0] and tokens[i + 1][0]:
-                    cuts.setdefault(level, []).append(i)
             for level in sorted(cuts):
                 yield self.break_operators(a, b, cuts[level], level == 0, col, indent, statement)
         best = self.first_best(options(), flat)

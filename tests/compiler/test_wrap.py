@@ -97,6 +97,24 @@ def test_assignment_of_one_long_operand_breaks_after_the_equals_sign():
         '            ' + 'R_ECEF_TankerCarriedNED_' * 3 + '.transpose();')
 
 
+def test_long_sum_of_calls_breaks_before_each_operator_in_a_moment():
+    """The defect: each call's list was tried in turn, its last item carrying the rest of the sum, broken
+    in turn at another column: 12 terms took 5 s, 40 terms 4 minutes."""
+    terms = [f"worldc::g(a_{i}, worldc::Pose<frame::A{i}, frame::B>(c_{i}, d_{i}))" for i in range(12)]
+    start = time.process_time()
+    wrapped = wrap_cpp("    r = " + " + ".join(terms) + ";")
+    assert time.process_time() - start < 0.5
+    assert wrapped == "\n".join([f"    r = {terms[0]}", *(f"            + {term}" for term in terms[1:])]) + ";"
+
+
+def test_call_followed_by_a_short_operand_is_still_broken_inside_its_parentheses():
+    line = ('    velocity_of_the_probe = worldc::rotate(R_TankerBody_ReceiverBody_, p_TankerWake_Drogue_, '
+            'angular_rate_of_it) * scale;')
+    assert wrap_cpp(line) == (
+        '    velocity_of_the_probe = worldc::rotate(R_TankerBody_ReceiverBody_, p_TankerWake_Drogue_,\n'
+        '                                           angular_rate_of_it) * scale;')
+
+
 def test_trailing_comment_moves_above_its_code_at_the_same_indentation():
     line = ('        w += R_TankerBody_TankerWake_ * wind_TankerVortices_.at(p_TankerWake_Drogue_);  '
             '// wind \'TankerVortices\'')
