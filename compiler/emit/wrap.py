@@ -10,7 +10,8 @@ Rules (house style: 4-space indent, Google/Eigen-like):
   column after the opening bracket, unless a break right after the bracket, indented 8 more than the
   line holding it, takes fewer lines (or as many, when an argument would not fit whole at the aligned
   column). An argument still too long is wrapped in turn. Of several lists on a line, the one giving
-  the fewest lines wins; ties go to the first.
+  the fewest lines wins; ties go to the first. Of the lists followed by an operator, only the last can
+  be broken (`f(a) + g(b)` breaks before its `+`, `f(a, b) * s` inside its parentheses).
 - A line with top-level commas (a constructor's `: a(x), b(y)` list) breaks at those commas first.
 - Binary operators (spaced ` + `, ` * `, ` == `...) are an alternative: break before the operator of the
   lowest precedence, or after an assignment (` = `, ` += `), whichever gives fewer lines.
@@ -49,7 +50,7 @@ _LEVELS = (("=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="), 
            ("*", "/", "%"))
 _LEVEL_OF = {op: n for n, level in enumerate(_LEVELS) for op in level}
 _MORE = 8  # indentation of a continuation line after a bracket: twice the 4-space indent
-_BEST = (0, 2)  # the best score a layout of more than one line can have: once seen, stop looking
+_BEST = (0, 2)  # the best score of a text too long for one line (one line is its flat text): stop there
 
 
 def wrap_cpp(text: str, width: int = 100) -> str:
@@ -131,7 +132,7 @@ def _wrap_line(line: str, width: int) -> tuple[Piece, ...]:
         lines = _words(line, len(line) - len(comment) + len(marker), indent + marker, width)
         if not tokens:
             return tuple(lines)
-    code = _Code(line, tokens, width)
+    code = _Code(tokens, width)
     layout = code.lay(0, len(tokens), len(indent), len(indent), True)
     return (*lines, *((" " * col if n else indent, "", ((code.starts[a], code.ends[b - 1]),))
                       for n, (col, a, b) in enumerate(layout)))
@@ -172,16 +173,13 @@ class _Code:
     Bracket pairs are matched once for the whole line (a part never cuts through a pair); layouts and
     top-level tokens of the parts are memoized."""
 
-    def __init__(self, line: str, tokens: list[Token], width: int):
-        self.line, self.tokens, self.width = line, tokens, width
+    def __init__(self, tokens: list[Token], width: int):
+        self.tokens, self.width = tokens, width
         self.ends = list(itertools.accumulate(len(space) + len(text) for space, text in tokens))
         self.starts = [end - len(text) for end, (_, text) in zip(self.ends, tokens)]
         self.pairs = _pairs(tokens)
         self.layouts: dict[tuple, Layout] = {}
         self.tops: dict[tuple[int, int], list[int]] = {}
-
-    def text(self, line: tuple[int, int, int]) -> str:
-        return self.line[self.starts[line[1]]:self.ends[line[2] - 1]]
 
     def span(self, a: int, b: int) -> int:
         return self.ends[b - 1] - self.starts[a]
