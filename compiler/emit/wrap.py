@@ -55,18 +55,27 @@ _BEST = (0, 2)  # the best score of a text too long for one line (one line is it
 
 def wrap_cpp(text: str, width: int = 100) -> str:
     """`text` with every line longer than `width` wrapped; deterministic and idempotent."""
-    out, macro, block = [], False, False
-    for line in text.split("\n"):
-        if len(line) <= width and not (macro or block) and "#" not in line and "/*" not in line:
-            out.append(line)  # most lines, decided without looking further
-            continue
+    lines = text.split("\n")
+    kept = _kept(lines) if "/*" in text or "\\\n" in text else set()  # (else no line depends on another)
+    for n in [n for n, line in enumerate(lines) if len(line) > width]:
+        if n not in kept and not lines[n].lstrip().startswith("#"):
+            lines[n] = _wrap_stable(lines[n], width)
+    return "\n".join(lines)
+
+
+def _kept(lines: list[str]) -> set[int]:
+    """The indices of the lines to keep as they are: preprocessor lines, with their `\\` continuations,
+    and lines with a `/* */` comment open at their start or end."""
+    kept, macro, block = set(), False, False
+    for n, line in enumerate(lines):
         preprocessor = macro or line.lstrip().startswith("#")
         macro = preprocessor and line.endswith("\\")
         inside = block
         if block or "/*" in line:
             block = _ends_in_block_comment(line, block)
-        out.append(line if len(line) <= width or preprocessor or inside or block else _wrap_stable(line, width))
-    return "\n".join(out)
+        if preprocessor or inside or block:
+            kept.add(n)
+    return kept
 
 
 def _wrap_stable(line: str, width: int) -> str:
