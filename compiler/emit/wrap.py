@@ -10,7 +10,8 @@ Rules (house style: 4-space indent, Google/Eigen-like):
   column after the opening bracket, unless a break right after the bracket, indented 8 more than the
   line holding it, takes fewer lines (or as many, when an argument would not fit whole at the aligned
   column). An argument still too long is wrapped in turn. Of several lists on a line, the one giving
-  the fewest lines wins; ties go to the first.
+  the fewest lines wins; ties go to the first. Of the lists followed by an operator, only the last can
+  be broken (`f(a) + g(b)` breaks before its `+`, `f(a, b) * s` inside its parentheses).
 - A line with top-level commas (a constructor's `: a(x), b(y)` list) breaks at those commas first.
 - Binary operators (spaced ` + `, ` * `, ` == `...) are an alternative: break before the operator of the
   lowest precedence, or after an assignment (` = `, ` += `), whichever gives fewer lines.
@@ -49,23 +50,32 @@ _LEVELS = (("=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="), 
            ("*", "/", "%"))
 _LEVEL_OF = {op: n for n, level in enumerate(_LEVELS) for op in level}
 _MORE = 8  # indentation of a continuation line after a bracket: twice the 4-space indent
-_BEST = (0, 2)  # the best score a layout of more than one line can have: once seen, stop looking
+_BEST = (0, 2)  # the best score of a text too long for one line (one line is its flat text): stop there
 
 
 def wrap_cpp(text: str, width: int = 100) -> str:
     """`text` with every line longer than `width` wrapped; deterministic and idempotent."""
-    out, macro, block = [], False, False
-    for line in text.split("\n"):
-        if len(line) <= width and not (macro or block) and "#" not in line and "/*" not in line:
-            out.append(line)  # most lines, decided without looking further
-            continue
+    lines = text.split("\n")
+    kept = _kept(lines) if "/*" in text or "\\\n" in text else set()  # (else no line depends on another)
+    for n in [n for n, line in enumerate(lines) if len(line) > width]:
+        if n not in kept and not lines[n].lstrip().startswith("#"):
+            lines[n] = _wrap_stable(lines[n], width)
+    return "\n".join(lines)
+
+
+def _kept(lines: list[str]) -> set[int]:
+    """The indices of the lines to keep as they are: preprocessor lines, with their `\\` continuations,
+    and lines with a `/* */` comment open at their start or end."""
+    kept, macro, block = set(), False, False
+    for n, line in enumerate(lines):
         preprocessor = macro or line.lstrip().startswith("#")
         macro = preprocessor and line.endswith("\\")
         inside = block
         if block or "/*" in line:
             block = _ends_in_block_comment(line, block)
-        out.append(line if len(line) <= width or preprocessor or inside or block else _wrap_stable(line, width))
-    return "\n".join(out)
+        if preprocessor or inside or block:
+            kept.add(n)
+    return kept
 
 
 def _wrap_stable(line: str, width: int) -> str:
@@ -131,7 +141,7 @@ def _wrap_line(line: str, width: int) -> tuple[Piece, ...]:
         lines = _words(line, len(line) - len(comment) + len(marker), indent + marker, width)
         if not tokens:
             return tuple(lines)
-    code = _Code(line, tokens, width)
+    code = _Code(tokens, width)
     layout = code.lay(0, len(tokens), len(indent), len(indent), True)
     return (*lines, *((" " * col if n else indent, "", ((code.starts[a], code.ends[b - 1]),))
                       for n, (col, a, b) in enumerate(layout)))
@@ -172,16 +182,13 @@ class _Code:
     Bracket pairs are matched once for the whole line (a part never cuts through a pair); layouts and
     top-level tokens of the parts are memoized."""
 
-    def __init__(self, line: str, tokens: list[Token], width: int):
-        self.line, self.tokens, self.width = line, tokens, width
+    def __init__(self, tokens: list[Token], width: int):
+        self.tokens, self.width = tokens, width
         self.ends = list(itertools.accumulate(len(space) + len(text) for space, text in tokens))
         self.starts = [end - len(text) for end, (_, text) in zip(self.ends, tokens)]
         self.pairs = _pairs(tokens)
         self.layouts: dict[tuple, Layout] = {}
         self.tops: dict[tuple[int, int], list[int]] = {}
-
-    def text(self, line: tuple[int, int, int]) -> str:
-        return self.line[self.starts[line[1]]:self.ends[line[2] - 1]]
 
     def span(self, a: int, b: int) -> int:
         return self.ends[b - 1] - self.starts[a]
@@ -231,16 +238,21 @@ class _Code:
             return self.fill(pieces, col)
         top = self.top(a, b)
         lists = [i for i in top if pairs.get(i, i) > i + 1]
+        cuts: dict[int, list[int]] = {}  # the operators at the top, by level
+        for i in top:
+            level = _LEVEL_OF.get(tokens[i][1])
+            if level is not None and a < i < b - 1 and tokens[i][0] and tokens[i + 1][0]:
+                cuts.setdefault(level, []).append(i)
+        # Of the lists followed by an operator only the last is broken (`f(a, b) * s`): the last item of
+        # another would carry calls broken in turn, each at its own column, and a long sum of calls takes
+        # minutes; a sum of calls breaks before its operators.
+        calls = [i for i in lists if tokens[i][1] in "({"]
+        last_cut = max((cut for level in cuts.values() for cut in level), default=a)
 
-        def options():  # made one at a time: the first of the best score wins, none can beat _BEST
-            for i in lists:
-                if tokens[i][1] in "({":
+        def options():  # made one at a time: the first of the best score wins, none beats _BEST
+            for i in calls:
+                if pairs[i] > last_cut or i == calls[-1]:
                     yield self.break_list(a, i, b, col, indent)
-            cuts: dict[int, list[int]] = {}
-            for i in top:
-                level = _LEVEL_OF.get(tokens[i][1])
-                if level is not None and a < i < b - 1 and tokens[i][0] and tokens[i + 1][0]:
-                    cuts.setdefault(level, []).append(i)
             for level in sorted(cuts):
                 yield self.break_operators(a, b, cuts[level], level == 0, col, indent, statement)
         best = self.first_best(options(), flat)
