@@ -8,7 +8,6 @@ from __future__ import annotations
 import re
 import string
 import subprocess
-import time
 
 from hypothesis import Phase, given, settings, strategies as st
 
@@ -97,13 +96,12 @@ def test_assignment_of_one_long_operand_breaks_after_the_equals_sign():
         '            ' + 'R_ECEF_TankerCarriedNED_' * 3 + '.transpose();')
 
 
-def test_long_sum_of_calls_breaks_before_each_operator_in_a_moment():
+def test_long_sum_of_calls_breaks_before_each_operator():
     """The defect: each call's list was tried in turn, its last item carrying the rest of the sum, broken
-    in turn at another column: 12 terms took 5 s, 40 terms 4 minutes."""
+    in turn at another column: 12 terms took 5 s, 40 terms 4 minutes (speed is the benchmark's: here the
+    layout that the fix chooses, which a search of every column would not)."""
     terms = [f"worldc::g(a_{i}, worldc::Pose<frame::A{i}, frame::B>(c_{i}, d_{i}))" for i in range(12)]
-    start = time.process_time()
     wrapped = wrap_cpp("    r = " + " + ".join(terms) + ";")
-    assert time.process_time() - start < 0.5
     assert wrapped == "\n".join([f"    r = {terms[0]}", *(f"            + {term}" for term in terms[1:])]) + ";"
 
 
@@ -254,10 +252,10 @@ def test_names_of_the_same_length_are_laid_out_alike(text):
     assert wrap_cpp(_renamed(text)) == _renamed(wrap_cpp(text))
 
 
-def test_the_long_lines_of_a_large_world_wrap_in_a_fraction_of_a_second():
-    """The defect: wrapping the 88,000 long lines of a 10,000-frame world took 7 s of CPU, half of its
-    build; these 21,000 lines, a few statements repeated for other names as a large world prints them,
-    took 1 s. Now about 0.04 s: 0.3 s leaves room for a loaded machine."""
+def test_the_long_lines_of_a_large_world_keep_their_tokens():
+    """Wrapping the 88,000 long lines of a 10,000-frame world took 7 s of CPU, half of its build (now
+    0.4 s: docs/performance.md measures it). These 21,000 lines, a few statements repeated for other
+    names as a large world prints them, go through the cache of layouts by shape: same tokens."""
     kinds = ["    worldc::compose_positions(p_Root_Frame{0}_, R_Root_Frame{0}_Parent_, p_Frame{0}_Parent_, "
              "p_Root_Frame{0}_Leaf_);",
              "    worldc::PositionOf{0} p_Root_Frame{0}_;  // position of Frame{0} relative to Root, in Frame{0} axes "
@@ -266,10 +264,9 @@ def test_the_long_lines_of_a_large_world_wrap_in_a_fraction_of_a_second():
              '"[-1e6, 1e6] m", status);']
     text = "\n".join(kind.format(n) for n in range(7000) for kind in kinds)
     assert len(_long_lines(text)) == 21000
-    start = time.process_time()
     wrapped = wrap_cpp(text)
-    assert time.process_time() - start < 0.3
     _same(text, wrapped)
+    assert not _long_lines(wrapped)
 
 
 # The generated code of every example, as the templates print it (emit wraps it: not here).
