@@ -151,16 +151,31 @@ COMPOSITION = re.compile(r"worldc::(compose_rotations|compose_positions|rotate|r
                          r"|add_vectors|subtract_vectors|negate_vector)\(")
 
 
+def _logical_lines(body: str) -> list[str]:
+    """The statements of a body, each on one line: generated lines are wrapped at 100 columns, so a
+    statement may span several (comment lines left out)."""
+    lines, pending = [], []
+    for line in body.splitlines():
+        line = line.strip()
+        if not line or line.startswith("//"):
+            continue
+        pending.append(line)
+        if line.endswith((";", "{", "}")):
+            lines.append(" ".join(pending))
+            pending = []
+    return lines
+
+
 def code_stats(cpps: list[Path], hpp: Path) -> dict:
     """Sizes and a count of the per-step work in the generated code (View::step and its parts)."""
     text = "\n".join(cpp.read_text() for cpp in cpps)
     header = hpp.read_text()
     step = "\n".join(_bodies(text, r"void View::step(?:_\d+_)?\(const Inputs& inputs\)"))
-    statements = [line for line in step.splitlines() if line.strip().endswith(";") and not re.match(r"\s*step_\d+_\(", line)]
+    statements = [line for line in _logical_lines(step) if line.endswith(";") and not re.match(r"step_\d+_\(", line)]
     constructor = "\n".join(_bodies(text, r"View::View\(\)(?:\n    : [^\n]*)?") + _bodies(text, r"void View::construct_\d+_\(\)"))
     # Constant statements whose computation (the statement without the member it writes) repeats an earlier one's.
     computed = []
-    for line in (line.strip() for line in constructor.splitlines()):
+    for line in _logical_lines(constructor):
         if re.match(r"\w+_ = ", line):
             computed.append(line.split(" = ", 1)[1])  # an assignment: its value
         elif re.match(r"worldc::\w+\(.*, \w+_\);$", line):
