@@ -158,6 +158,12 @@ def _words(line: str, start: int, prefix: str, width: int) -> list[Piece]:
             words, at = [], len(prefix)
         words.append((a, b))
         at += 1 + b - a
+    if lines and len(words) == 1 and len(lines[-1][2]) >= 3:
+        # Not one word left alone on the last line, as a person would not: the word before it joins it
+        # (both fitted on longer lines, so the two fit on one).
+        previous = lines[-1]
+        lines[-1] = (previous[0], previous[1], previous[2][:-1])
+        words = [previous[2][-1], *words]
     return lines + [(prefix + " " if words else prefix, " ", tuple(words))]
 
 

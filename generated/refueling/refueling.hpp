@@ -176,11 +176,11 @@ public:
     // query 'closure_velocity': velocity of O_ProbeTip, as a point of ProbeTip, relative to Drogue,
     // in Drogue axes
     closure_velocity_type closure_velocity() const;
-    // query 'receiver_rate': angular velocity of ReceiverBody relative to TankerBody, in TankerBody
-    // axes
+    // query 'receiver_rate': angular velocity of ReceiverBody relative to TankerBody, in
+    // TankerBody axes
     receiver_rate_type receiver_rate() const;
-    // query 'probe_twist': twist of ProbeTip relative to TankerBody at O_ProbeTip, in TankerBody
-    // axes
+    // query 'probe_twist': twist of ProbeTip relative to TankerBody at O_ProbeTip, in
+    // TankerBody axes
     probe_twist_type probe_twist() const;
     // query 'tanker_ned_rate': angular velocity of TankerCarriedNED relative to ECEF, in
     // TankerCarriedNED axes
@@ -247,8 +247,8 @@ private:
     worldc::Mat3 R_TankerBody_TankerWake_;
     // position of O_TankerWake relative to O_TankerBody, in TankerBody axes (constant)
     worldc::Vec3 p_TankerBody_TankerWake_;
-    // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through 'TankerBody'
-    // (constant)
+    // position of O_HoseExit relative to O_TankerWake, in TankerWake axes, through
+    // 'TankerBody' (constant)
     worldc::Vec3 p_TankerWake_HoseExit_;
     // position of O_ProbeTip relative to O_ReceiverBody, in ReceiverBody axes (constant)
     worldc::Vec3 p_ReceiverBody_ProbeTip_;
@@ -258,11 +258,11 @@ private:
     worldc::Vec3 p_ReceiverBody_ReceiverHDU_;
     // position of O_BowWave relative to O_ReceiverBody, in ReceiverBody axes (constant)
     worldc::Vec3 p_ReceiverBody_BowWave_;
-    // position of O_ReceiverBody relative to O_BowWave, in BowWave axes, through 'ReceiverBody'
-    // (constant)
+    // position of O_ReceiverBody relative to O_BowWave, in BowWave axes, through
+    // 'ReceiverBody' (constant)
     worldc::Vec3 p_BowWave_ReceiverBody_;
-    // position of O_ProbeTip relative to O_BowWave, in BowWave axes, through 'ReceiverBody'
-    // (constant)
+    // position of O_ProbeTip relative to O_BowWave, in BowWave axes, through
+    // 'ReceiverBody' (constant)
     worldc::Vec3 p_BowWave_ProbeTip_;
     worldc::Mat3 R_ECEF_GustOrigin_;  // orientation of 'GustOrigin' relative to 'ECEF' (constant)
     // position of O_GustOrigin relative to O_ECEF, in ECEF axes (constant)

@@ -295,3 +295,9 @@ def test_wrapped_refueling_still_compiles_as_strict_cxx98(tmp_path):
     done = subprocess.run(CXX98 + ["-fsyntax-only", "-I", str(tmp_path), str(tmp_path / "refueling.cpp")],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def test_a_wrapped_comment_leaves_no_word_alone_on_its_last_line():
+    line = "    // query 'probe_twist': twist of ProbeTip relative to TankerBody at O_ProbeTip, in TankerBody axes"
+    assert wrap_cpp(line) == ("    // query 'probe_twist': twist of ProbeTip relative to TankerBody at O_ProbeTip, in\n"
+                              "    // TankerBody axes")
