@@ -136,6 +136,8 @@ def command_run(args) -> int:
 
 
 def _parser() -> argparse.ArgumentParser:
+    from . import graph  # its FORMATS are what --help lists
+
     parser = argparse.ArgumentParser(
         prog="worldc",
         description="Compile .world scenario files (reference frames and their clients) into C++98.",
@@ -157,9 +159,10 @@ def _parser() -> argparse.ArgumentParser:
     _sources_argument(p)
     p.set_defaults(handler=command_build)
 
-    p = commands.add_parser("graph", help="draw the pose tree and the twist tree", description="Write the pose tree and the twist tree side by side, as Graphviz .dot or, through Graphviz, .svg.")
+    p = commands.add_parser("graph", help="draw the pose tree and the twist tree", description="Write the pose tree and the twist tree side by side, as Graphviz .dot or, through Graphviz's 'dot', .svg or .png.")
     p.add_argument("file", metavar="FILE", help="the .world file")
-    p.add_argument("-o", "--output", metavar="OUT.dot|OUT.svg", required=True, help="output file; its extension chooses the format")
+    p.add_argument("-o", "--output", metavar="OUT.dot|OUT.svg|OUT.png", required=True,
+                   help="output file; its extension chooses the format: " + ", ".join(graph.FORMATS))
     p.set_defaults(handler=command_graph)
 
     p = commands.add_parser("describe", help="list the inputs and outputs of a world, as run's CSV columns", description="Print one line per input and output: direction, CSV column, unit, meaning.")

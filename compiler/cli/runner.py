@@ -69,6 +69,11 @@ def _atomic_folder(folder: Path, build) -> None:
             shutil.rmtree(work, ignore_errors=True)
 
 
+def _say(message: str) -> None:
+    """A compile takes from seconds to minutes: say what is going on, on stderr (stdout may be the CSV)."""
+    print("worldc: " + message, file=sys.stderr, flush=True)
+
+
 def _run_compiler(command: list[str]) -> None:
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
@@ -85,6 +90,7 @@ def runtime_archive() -> Path:
     archive = folder / "libworldc_runtime.a"
     if archive.exists():
         return archive
+    _say(f"compiling the worldc runtime library (first run of this version; cached in {folder})...")
 
     def build(work: Path) -> None:
         objects = []
@@ -113,6 +119,7 @@ def build_program(world_plan) -> Path:
     program = folder / "world"
     if program.exists():
         return program
+    _say(f"compiling world '{world_plan.world}' and its CSV driver (first run of this version; cached in {folder})...")
 
     def build(work: Path) -> None:
         emit.write_files(work, files)

@@ -105,3 +105,28 @@ def test_describe_into_a_closed_pipe_is_not_an_error():
     done = subprocess.run(f"'{ROOT / 'worldc'}' describe '{ROOT / 'examples' / 'refueling.world'}' | true; exit ${{PIPESTATUS[0]}}",
                           shell=True, executable="/bin/bash", capture_output=True, text=True)
     assert done.returncode == 0 and done.stderr == "", done.stderr
+
+
+def test_run_says_when_it_compiles_and_not_on_a_cache_hit(tmp_path, cache):
+    """Issue 18: the first `worldc run` of a world compiles it for up to minutes; it says so on stderr.
+    The second run takes the program from the cache and prints nothing."""
+    (tmp_path / "said.world").write_text("world said_compiling\nframe A : RootFrame\n    position cartesian input\n"
+                                         "query p = position of A relative_to RootFrame in RootFrame\n")
+    (tmp_path / "in.csv").write_text("t,A.position.x,A.position.y,A.position.z\n0,1,2,3\n")
+    first = run_worldc("run", str(tmp_path / "said.world"), "--inputs", str(tmp_path / "in.csv"), env=cache)
+    assert first.returncode == 0, first.stderr
+    assert (f"worldc: compiling world 'said_compiling' and its CSV driver (first run of this version; cached in "
+            f"{cache['XDG_CACHE_HOME']}/worldc/") in first.stderr, first.stderr
+    second = run_worldc("run", str(tmp_path / "said.world"), "--inputs", str(tmp_path / "in.csv"), env=cache)
+    assert second.returncode == 0 and second.stdout == first.stdout
+    assert second.stderr == "", second.stderr
+
+
+def test_graph_help_and_reference_list_every_format_it_writes():
+    """Issue 18: graph writes .png too, but its --help and the reference listed only .dot|.svg."""
+    from compiler.cli import graph
+    _, out, _ = run_cli("graph", "--help")
+    reference = (ROOT / "dsl" / "REFERENCE.md").read_text()
+    synopsis = next(line for line in reference.splitlines() if line.startswith("worldc graph"))
+    for suffix in graph.FORMATS:
+        assert "OUT" + suffix in synopsis and "OUT" + suffix in out and suffix in out.split("--output")[-1]
