@@ -50,7 +50,25 @@ def _plan(path: str, sources: int = 1):
 
 def command_check(args) -> int:
     result = pipeline.check_world(args.file)  # plans and renders too: check exit 0 means build exit 0
-    return EXIT_OK if _report(result) else EXIT_USER
+    if not _report(result):
+        return EXIT_USER
+    if args.verbose:
+        print(summary_line(result))
+    return EXIT_OK
+
+
+def _count(number: int, one: str, many: str = "") -> str:
+    return f"{number} {one}" if number == 1 else f"{number} {many or one + 's'}"
+
+
+def summary_line(result: pipeline.Build) -> str:
+    """`check --verbose` on success: what the world holds, from the checked model (an aero element is a
+    frame too, and RootFrame is not counted)."""
+    model = result.model
+    moving = sum(1 for frame in model.frames if frame.moving)
+    return (f"{result.source.path}: {_count(len(model.frames), 'frame')} ({moving} moving), "
+            f"{_count(len(model.queries), 'query', 'queries')}, "
+            f"{_count(len(model.winds), 'wind field')}, {_count(len(model.aeros), 'aero element')}: ok")
 
 
 def command_build(args) -> int:
@@ -146,8 +164,10 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     commands.required = True
 
-    p = commands.add_parser("check", help="check a .world file and report every error", description="Check a .world file; print located errors.")
+    p = commands.add_parser("check", help="check a .world file and report every error", description="Check a .world file; print located errors (nothing on success).")
     p.add_argument("file", metavar="FILE", help="the .world file")
+    p.add_argument("-v", "--verbose", action="store_true",
+                   help="on success, print one line: frames (how many moving), queries, wind fields, aero elements")
     p.set_defaults(handler=command_check)
 
     p = commands.add_parser("build", help="generate the C++98 header and source of a world", description="Generate NAME.hpp and NAME.cpp into DIR (files whose bytes did not change are left untouched; "

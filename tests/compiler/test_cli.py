@@ -130,3 +130,17 @@ def test_graph_help_and_reference_list_every_format_it_writes():
     synopsis = next(line for line in reference.splitlines() if line.startswith("worldc graph"))
     for suffix in graph.FORMATS:
         assert "OUT" + suffix in synopsis and "OUT" + suffix in out and suffix in out.split("--output")[-1]
+
+
+def test_check_verbose_summarises_a_good_world_and_check_stays_silent(tmp_path):
+    """Issue 18: `check --verbose` gives one line on success (counted here from the file by hand);
+    plain `check` still prints nothing."""
+    world = tmp_path / "small.world"
+    world.write_text("world small\nframe A : RootFrame\n    position cartesian input\n"
+                     "frame B : A\n    position cartesian (1, 0, 0) m\n"
+                     "wind W : A\n    model steady\n    speed 3 m/s\n    from_azimuth 270 deg\n"
+                     "query p = position of B relative_to RootFrame in RootFrame\n")
+    assert run_cli("check", str(world)) == (0, "", "")
+    assert run_cli("check", "--verbose", str(world)) == (0, f"{world}: 2 frames (1 moving), 1 query, 1 wind field, 0 aero elements: ok\n", "")
+    code, out, err = run_cli("check", "-v", str(ROOT / "tests" / "errors" / "unknown_parent.world"))
+    assert code == 1 and out == "" and "error[E204]" in err
