@@ -31,6 +31,39 @@ SI_UNIT: dict[str, str] = {"length": "m", "angle": "rad", "velocity": "m/s", "an
 KIND_OF_UNIT: dict[str, str] = {unit: kind for kind, table in UNITS.items() for unit in table}
 
 
+# Spelled-out unit words that users write (lower case, singular and plural) -> the symbol the language
+# takes: the did-you-mean of E308, whose string distance alone cannot link 'meters' to 'm'.
+SPELLED_OUT: dict[str, str] = {
+    **dict.fromkeys(("meter", "meters", "metre", "metres"), "m"),
+    **dict.fromkeys(("kilometer", "kilometers", "kilometre", "kilometres"), "km"),
+    **dict.fromkeys(("centimeter", "centimeters", "centimetre", "centimetres"), "cm"),
+    **dict.fromkeys(("millimeter", "millimeters", "millimetre", "millimetres"), "mm"),
+    **dict.fromkeys(("foot", "feet"), "ft"), **dict.fromkeys(("mile", "miles"), "mi"),
+    **dict.fromkeys(("nm", "nautical_mile", "nautical_miles"), "nmi"),
+    **dict.fromkeys(("degree", "degrees", "degs"), "deg"), **dict.fromkeys(("radian", "radians", "rads"), "rad"),
+    **dict.fromkeys(("knot", "knots", "kts", "kn"), "kt"), **dict.fromkeys(("mps", "m/sec"), "m/s"),
+    **dict.fromkeys(("kph", "kmh", "kmph"), "km/h"), **dict.fromkeys(("fps",), "ft/s"), **dict.fromkeys(("fpm",), "ft/min"),
+    **dict.fromkeys(("deg/sec", "degrees/s", "dps"), "deg/s"), **dict.fromkeys(("rad/sec", "radians/s"), "rad/s"),
+    **dict.fromkeys(("second", "seconds", "sec", "secs"), "s"), **dict.fromkeys(("minute", "minutes", "mins"), "min"),
+    **dict.fromkeys(("hour", "hours", "hr", "hrs"), "h"),
+    **dict.fromkeys(("kilogram", "kilograms", "kgs", "kilo", "kilos"), "kg"),
+    **dict.fromkeys(("pound", "pounds", "lbs"), "lb"), **dict.fromkeys(("tonne", "tonnes", "ton", "tons"), "t"),
+    **dict.fromkeys(("newton", "newtons"), "N"), **dict.fromkeys(("kilonewton", "kilonewtons"), "kN"),
+    **dict.fromkeys(("newton_meter", "newton_meters", "newton_metre", "newton_metres", "n.m"), "N.m"),
+}
+
+
+def spelled_out(word: str, kind: str) -> str | None:
+    """The symbol of a spelled-out unit word ('meters' -> 'm'), if it is a unit of `kind`."""
+    symbol = SPELLED_OUT.get(word.lower())
+    return symbol if symbol is not None and KIND_OF_UNIT.get(symbol) == kind else None
+
+
+def listed_kind(kind: str) -> str:
+    """'a length: m, km, cm, ...' for messages that name the component first."""
+    return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind.replace('_', ' ')}: {', '.join(UNITS[kind])}"
+
+
 def describe_kind(kind: str) -> str:
     """'a length (m, km, cm, ...)' for messages."""
     if kind == "dimensionless":

@@ -15,7 +15,7 @@ from . import model
 from ..read import syntax
 from ..diagnostics import Note, Sink, suggest
 from ..kinds import coordinates, orientations
-from ..kinds.units import KIND_OF_UNIT, UNITS, describe_kind
+from ..kinds.units import KIND_OF_UNIT, UNITS, describe_kind, listed_kind, spelled_out
 
 
 class Context:
@@ -152,7 +152,7 @@ class Context:
             if len(kinds) > 1:
                 self.sink.error("E313", f"one unit after the parentheses fits values of one kind; give each of ({names}) its own unit", trailing.span)
                 return False
-            if self.factor(trailing, components[0][1], f"each of {names}", elements[0]) is None:
+            if self.factor(trailing, components[0][1], names, elements[0], several=True) is None:
                 return False
         values: list[float] = []
         ok = True
@@ -170,7 +170,11 @@ class Context:
             values.append(value)
         return tuple(values) if ok else False
 
-    def factor(self, unit: syntax.Word | None, kind: str, component: str, element: syntax.Element) -> float | None:
+    def factor(self, unit: syntax.Word | None, kind: str, component: str, element: syntax.Element,
+               several: bool = False) -> float | None:
+        """The factor to SI of `unit` for `component` of `kind`, or None after an error. `several`: the
+        unit after the parentheses, and `component` lists the components it applies to ('x, y, z')."""
+        who = component if several else f"'{component}'"
         if kind == "dimensionless":
             if unit is not None:
                 self.sink.error("E306", f"'{component}' is a plain number; remove the unit '{unit.text}'", unit.span)
@@ -181,12 +185,13 @@ class Context:
             return None
         unit_kind = KIND_OF_UNIT.get(unit.text)
         if unit_kind is None:
-            hint = suggest(unit.text, list(UNITS[kind]))
+            hint = spelled_out(unit.text, kind) or suggest(unit.text, list(UNITS[kind]))
             notes = [Note(f"did you mean '{hint}'?")] if hint else []
-            self.sink.error("E308", f"unknown unit '{unit.text}'; '{component}' is {describe_kind(kind)}", unit.span, *notes)
+            self.sink.error("E308", f"unknown unit '{unit.text}' for {who} ({listed_kind(kind)})", unit.span, *notes)
             return None
         if unit_kind != kind:
-            self.sink.error("E306", f"'{unit.text}' is a unit of {unit_kind.replace('_', ' ')}, but '{component}' is {describe_kind(kind)}", unit.span)
+            self.sink.error("E306", f"'{unit.text}' is a unit of {unit_kind.replace('_', ' ')}, but {who} "
+                                    f"{'are each' if several else 'is'} {describe_kind(kind)}", unit.span)
             return None
         return UNITS[kind][unit.text]
 

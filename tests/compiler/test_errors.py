@@ -53,3 +53,43 @@ def test_errors_are_sorted_and_the_caret_points_at_the_word():
     assert lines[1] == "    5 | frame HoseExit : TankerBdy"
     assert lines[2] == "      |                  ^~~~~~~~~"
     assert lines[3].startswith("note: did you mean 'TankerBody'?")
+
+
+
+LENGTH = "(a length: m, km, cm, mm, ft, nmi, mi)"
+ANGLE = "(an angle: rad, deg)"
+
+
+@pytest.mark.parametrize("written,meant", [("meters", "m"), ("metres", "m"), ("meter", "m"), ("feet", "ft"), ("foot", "ft"),
+                                           ("degrees", "deg"), ("degree", "deg"), ("radians", "rad"),
+                                           ("Deg", "deg"), ("grad", "rad")])  # the last two: the closest unit of the kind
+def test_e308_spelled_out_unit_suggests_its_symbol_and_names_the_components(tmp_path, written, meant):
+    """Issue 18: `unknown unit 'meters'` had no did-you-mean, and "'each of x, y, z' is a length" read awkwardly."""
+    world = tmp_path / "bad.world"
+    if meant in ("m", "ft"):
+        world.write_text(f"world bad\nframe A : RootFrame\n    position cartesian (1, 2, 3) {written}\n"
+                         f"frame B : RootFrame\n    position cylindrical (1 {written}, 2 deg, 3 m)\n")
+        messages = [f"unknown unit '{written}' for x, y, z {LENGTH}", f"unknown unit '{written}' for 'radius' {LENGTH}"]
+    else:
+        world.write_text(f"world bad\nframe A : RootFrame\n    orientation euler321 (1, 2, 3) {written}\n"
+                         f"frame B : RootFrame\n    position spherical (1 m, 2 {written}, 3 deg)\n")
+        messages = [f"unknown unit '{written}' for yaw, pitch, roll {ANGLE}", f"unknown unit '{written}' for 'azimuth' {ANGLE}"]
+    code, _, err = run_cli("check", str(world))
+    assert code == 1 and err.count("error[") == 2 and err.count(f"note: did you mean '{meant}'?") == 2, err
+    for message in messages:
+        assert "error[E308]: " + message in err, err
+
+
+@pytest.mark.parametrize("written,meant", [("knots", "kt"), ("seconds", "s"), ("kilograms", "kg"), ("newtons", "N")])
+def test_e308_spelled_out_units_of_other_kinds(written, meant):
+    from compiler.kinds import units
+    assert units.spelled_out(written, units.KIND_OF_UNIT[meant]) == meant
+    assert units.spelled_out(written, "angle") is None  # a symbol of another kind is no hint
+
+
+def test_e308_knots_for_a_wind_speed(tmp_path):
+    world = tmp_path / "bad.world"
+    world.write_text("world bad\nframe A : RootFrame\nwind W : A\n    model steady\n    speed 3 knots\n    from_azimuth 270 deg\n")
+    code, _, err = run_cli("check", str(world))
+    assert code == 1 and "5:13: error[E308]: unknown unit 'knots' for 'speed' (a velocity: m/s," in err, err
+    assert "note: did you mean 'kt'?" in err, err
