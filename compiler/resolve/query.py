@@ -30,6 +30,7 @@ def query(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Qu
     clauses: dict[str, tuple[syntax.Word, list]] = {}
     i = 1
     ok = True
+    unknown = False
     while i < len(args):
         word = args[i]
         if not isinstance(word, syntax.Word) or word.text not in queries.CLAUSES:
@@ -37,7 +38,17 @@ def query(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Qu
             hint = suggest(found, list(queries.CLAUSES)) if isinstance(word, syntax.Word) else None
             notes = [Note(f"did you mean '{hint}'?")] if hint else [Note("clauses are " + ", ".join(queries.CLAUSES))]
             ctx.sink.error("E402", f"expected a clause of the query, found '{found}'", word.span, *notes)
-            return None
+            # Every unknown word of the line is reported: a misspelt clause (hint) is read as the clause
+            # it resembles would be, so that its values are not taken for more unknown clauses. The
+            # query is then dropped, with none of the errors (a missing clause) that the typos cause.
+            unknown = True
+            i += 1
+            if hint in queries.LIST_CLAUSES:
+                while i < len(args) and not (isinstance(args[i], syntax.Word) and args[i].text in queries.CLAUSES):
+                    i += 1
+            elif hint is not None and i < len(args) and not (isinstance(args[i], syntax.Word) and args[i].text in queries.CLAUSES):
+                i += 1
+            continue
         j = i + 1
         if word.text in queries.LIST_CLAUSES:
             while j < len(args) and not (isinstance(args[j], syntax.Word) and args[j].text in queries.CLAUSES):
@@ -49,7 +60,7 @@ def query(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Qu
             ok = False
         clauses[word.text] = (word, args[i + 1:j])
         i = j
-    if not ok:
+    if not ok or unknown:
         return None
     for clause, (word, _) in clauses.items():
         if clause not in spec.allowed:
