@@ -11,7 +11,7 @@ import math
 
 from . import aero as check_aero
 from ..resolve import model
-from ..kinds import coordinates, queries
+from ..kinds import coordinates, domains, queries
 from ..diagnostics import Note, Sink
 
 # A constant quaternion is normalized at compile time if its norm is this close to 1 (four printed
@@ -130,9 +130,9 @@ def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
         sink.error("E303", f"'orientation ned' of '{frame.name}' needs 'position wgs84': north, east and down are defined at a WGS-84 position relative to an Earth-centred, Earth-fixed parent",
                    orientation.span)
     if position is not None and position.values is not None:
-        latitude = _latitude(position)
-        if latitude is not None and abs(latitude) > math.pi / 2:
-            sink.error("E310", f"latitude {math.degrees(latitude):.10g} deg of '{frame.name}' is outside [-90, 90] deg", position.span)
+        outside = _angle_out_of_range(position, f"'{frame.name}'")
+        if outside:
+            sink.error("E310", outside, position.span)
         negative = _negative(position)
         if negative:
             sink.error("E310", f"the {negative} of '{frame.name}' is negative", position.span)
@@ -167,20 +167,35 @@ def _query(world: model.Model, query: model.Query, sink: Sink) -> None:
         if subject is None or subject.ellipsoid is None:
             sink.error("E404", f"a point 'at {query.at.kind}' needs a frame with 'ellipsoid wgs84' after 'of'; '{query.of}' is not one", query.at.span)
     if query.at is not None and query.at.values is not None:
-        latitude = _latitude(query.at)
-        if latitude is not None and abs(latitude) > math.pi / 2:
-            sink.error("E310", "latitude outside [-90, 90] deg", query.at.span)
+        outside = _angle_out_of_range(query.at, f"the point of query '{query.name}'")
+        if outside:
+            sink.error("E310", outside, query.at.span)
         negative = _negative(query.at)
         if negative:
             sink.error("E310", f"the {negative} of the point of query '{query.name}' is negative", query.at.span)
 
 
-def _latitude(position: model.Coordinates) -> float | None:
-    """The latitude of constant coordinates that have one (its range is checked here, not only at run time)."""
+# The angles whose domain (kinds/domains.py) a constant is checked against here, not only at run time, and
+# why a value outside is wrong. A polar angle written into an elevation is the likely mistake.
+_BOUNDED_ANGLES = {
+    "latitude": "",
+    "elevation": ("an elevation is measured from the x-y plane; a polar angle from +z is given with "
+                  "'spherical_polar (range, polar_angle, azimuth)'"),
+    "polar_angle": ("a polar angle is measured from +z; an elevation from the x-y plane is given with "
+                    "'spherical (range, azimuth, elevation)'"),
+}
+
+
+def _angle_out_of_range(position: model.Coordinates, whose: str) -> str:
+    """The message for constant coordinates whose bounded angle lies outside its domain, else ''."""
     for component, value in zip(coordinates.KINDS[position.kind].components, position.values):
-        if component.domain == "latitude":
-            return value
-    return None
+        why = _BOUNDED_ANGLES.get(component.domain)
+        domain = domains.DOMAINS.get(component.domain)
+        if why is not None and not domain.contains(value):
+            name = component.name.replace("_", " ")
+            bounds = f"[{math.degrees(domain.low):.10g}, {math.degrees(domain.high):.10g}] deg"
+            return f"{name} {math.degrees(value):.10g} deg of {whose} is outside {bounds}" + (f": {why}" if why else "")
+    return ""
 
 
 def _negative(position: model.Coordinates) -> str:

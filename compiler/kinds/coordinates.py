@@ -39,7 +39,7 @@ KINDS: dict[str, CoordinateKind] = {
             "x, y, z along the parent's axes"),
         CoordinateKind(
             "spherical",
-            (Component("range", "length", "length"), Component("azimuth", "angle", "angle"), Component("elevation", "angle", "angle")),
+            (Component("range", "length", "length"), Component("azimuth", "angle", "angle"), Component("elevation", "angle", "elevation")),
             "worldc::Spherical", "worldc::spherical", "worldc::cartesian_from_spherical",
             Reader(tuple(Read(c, u, c) for c, u in (("range", "length"), ("azimuth", "angle"), ("elevation", "angle"))), method="spherical"),
             "range, azimuth from x toward y, elevation toward -z", nonnegative="range"),

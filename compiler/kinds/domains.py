@@ -31,17 +31,21 @@ class Domain:
     @property
     def text(self) -> str:
         """'[-1e9, 1e9] m': as the reference and the run's messages print it."""
-        low = "-pi/2" if self.name == "latitude" else _number(self.low)
-        high = "pi/2" if self.name == "latitude" else _number(self.high)
+        low, high = _number(self.low), _number(self.high)
         return f"[{low}, {high}]" + (f" {self.unit}" if self.unit != "1" else "")
 
     def contains(self, value: float) -> bool:
         return self.low <= value <= self.high
 
 
+_PI_FRACTIONS = {math.pi: "pi", math.pi / 2: "pi/2"}  # angle bounds, printed as the reference writes them
+
+
 def _number(value: float) -> str:
     if value == 0:
         return "0"
+    if abs(value) in _PI_FRACTIONS:
+        return ("-" if value < 0 else "") + _PI_FRACTIONS[abs(value)]
     exponent = math.log10(abs(value))
     if exponent.is_integer() and abs(exponent) >= 3:
         return ("-" if value < 0 else "") + f"1e{int(exponent)}"
@@ -56,7 +60,9 @@ DOMAINS: dict[str, Domain] = {
         Domain("height", -1e6, 1e9, "m", "WGS-84 height",
                "N + h and M + h (transport rate) stay above 5e6 m"),
         Domain("latitude", -math.pi / 2, math.pi / 2, "rad", "WGS-84 latitude", "the poles included"),
-        Domain("angle", -1e6, 1e6, "rad", "longitude, azimuth, elevation, Euler angles, section twist, wind azimuths",
+        Domain("elevation", -math.pi / 2, math.pi / 2, "rad", "spherical elevation",
+               "measured from the x-y plane: beyond +-pi/2 it is a polar angle or a wrong sign, not an elevation"),
+        Domain("angle", -1e6, 1e6, "rad", "longitude, azimuth, Euler angles, section twist, wind azimuths",
                "sin and cos stay accurate"),
         Domain("velocity", -1e5, 1e5, "m/s", "velocity components, wind velocity components", "ten times the escape velocity"),
         Domain("angular_velocity", -1e3, 1e3, "rad/s", "angular velocity components", "10,000 rpm"),

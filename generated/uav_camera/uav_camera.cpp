@@ -292,8 +292,8 @@ const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
                          "position.range", "[-1e9, 1e9] m", status);
     worldc::check_within(inputs.Target.position.azimuth, -1000000.0, 1000000.0, "Target",
                          "position.azimuth", "[-1e6, 1e6] rad", status);
-    worldc::check_within(inputs.Target.position.elevation, -1000000.0, 1000000.0, "Target",
-                         "position.elevation", "[-1e6, 1e6] rad", status);
+    worldc::check_within(inputs.Target.position.elevation, -1.5707963267948966, 1.5707963267948966,
+                         "Target", "position.elevation", "[-pi/2, pi/2] rad", status);
     worldc::check_within(inputs.Target.velocity.x, -100000.0, 100000.0, "Target", "velocity.x",
                          "[-1e5, 1e5] m/s", status);
     worldc::check_within(inputs.Target.velocity.y, -100000.0, 100000.0, "Target", "velocity.y",

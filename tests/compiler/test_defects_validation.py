@@ -42,7 +42,9 @@ def domain_of(column: str) -> tuple[float, float] | None:
         return (-math.pi / 2, math.pi / 2)
     if last == "height":
         return (-1e6, 1e9)
-    if last in ("longitude", "yaw", "pitch", "roll", "azimuth", "elevation"):
+    if last == "elevation":  # from the x-y plane, issue 18
+        return (-math.pi / 2, math.pi / 2)
+    if last in ("longitude", "yaw", "pitch", "roll", "azimuth"):
         return (-BIG["angle"], BIG["angle"])
     if ".angular_velocity." in column:
         return (-BIG["angular_velocity"], BIG["angular_velocity"])
@@ -107,6 +109,14 @@ def test_nan_at_range(tmp_path, cache):
 @pytest.mark.parametrize("value, what", [("nan", "NaN"), ("inf", "infinite"), ("-inf", "infinite")])
 def test_t_nan_inf(tmp_path, cache, value, what):
     refused(UAV, tmp_path, cache, "t", value, f"column 't' is {what}")
+
+
+def test_spherical_elevation_input_beyond_90_deg_is_refused(tmp_path, cache):
+    """Issue 18: a polar angle (2 rad from +z) read as an elevation would put the point far off; refused."""
+    refused(UAV, tmp_path, cache, "Target.position.elevation", "2",
+            "'Target' position.elevation is outside its domain [-pi/2, pi/2] rad")
+    refused(UAV, tmp_path, cache, "ray_in_runway.at.elevation", "-1.5708",
+            "'ray_in_runway' at.elevation is outside its domain [-pi/2, pi/2] rad")
 
 
 def test_field_5_nul_garbage(tmp_path, cache):
