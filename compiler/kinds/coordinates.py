@@ -42,7 +42,18 @@ KINDS: dict[str, CoordinateKind] = {
             (Component("range", "length", "length"), Component("azimuth", "angle", "angle"), Component("elevation", "angle", "elevation")),
             "worldc::Spherical", "worldc::spherical", "worldc::cartesian_from_spherical",
             Reader(tuple(Read(c, u, c) for c, u in (("range", "length"), ("azimuth", "angle"), ("elevation", "angle"))), method="spherical"),
-            "range, azimuth from x toward y, elevation toward -z", nonnegative="range"),
+            "range, azimuth from x toward y, elevation toward +z", nonnegative="range"),
+        CoordinateKind(
+            # The physics (ISO 80000-2) form (r, theta, phi). Its own name, not an option of 'spherical', so that
+            # a value's meaning never depends on a setting; 'range' as in 'spherical' (|v|: cylindrical's
+            # 'radius' is the distance from the z axis), and a polar angle of its own domain, [0, pi].
+            "spherical_polar",
+            (Component("range", "length", "length"), Component("polar_angle", "angle", "polar_angle"),
+             Component("azimuth", "angle", "angle")),
+            "worldc::SphericalPolar", "worldc::spherical_polar", "worldc::cartesian_from_spherical_polar",
+            Reader(tuple(Read(c, u, c) for c, u in (("range", "length"), ("polar_angle", "angle"), ("azimuth", "angle"))),
+                   method="spherical_polar"),
+            "range, polar angle from +z, azimuth from x toward y", nonnegative="range"),
         CoordinateKind(
             "cylindrical",
             (Component("radius", "length", "length"), Component("azimuth", "angle", "angle"), Component("z", "length", "length")),

@@ -55,13 +55,15 @@ def _number(value: float) -> str:
 DOMAINS: dict[str, Domain] = {
     d.name: d
     for d in (
-        Domain("length", -1e9, 1e9, "m", "Cartesian and cylindrical coordinates, spherical range, `at` points, section points, gust start",
+        Domain("length", -1e9, 1e9, "m", "Cartesian and cylindrical coordinates, spherical and spherical polar range, `at` points, section points, gust start",
                "beyond the Moon's orbit; times a rate of 1e3 rad/s, 1e12 m/s"),
         Domain("height", -1e6, 1e9, "m", "WGS-84 height",
                "N + h and M + h (transport rate) stay above 5e6 m"),
         Domain("latitude", -math.pi / 2, math.pi / 2, "rad", "WGS-84 latitude", "the poles included"),
         Domain("elevation", -math.pi / 2, math.pi / 2, "rad", "spherical elevation",
                "measured from the x-y plane: beyond +-pi/2 it is a polar angle or a wrong sign, not an elevation"),
+        Domain("polar_angle", 0.0, math.pi, "rad", "spherical polar angle",
+               "measured from +z: outside [0, pi] it is an elevation or a wrong sign, not a polar angle"),
         Domain("angle", -1e6, 1e6, "rad", "longitude, azimuth, Euler angles, section twist, wind azimuths",
                "sin and cos stay accurate"),
         Domain("velocity", -1e5, 1e5, "m/s", "velocity components, wind velocity components", "ten times the escape velocity"),

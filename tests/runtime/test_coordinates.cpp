@@ -11,6 +11,7 @@ namespace {
 
 using worldc::Cylindrical;
 using worldc::Spherical;
+using worldc::SphericalPolar;
 using worldc::Vec3;
 
 constexpr double kPi = 3.141592653589793238462643383279502884;
@@ -69,6 +70,52 @@ TEST(Coordinates, SphericalRoundTrips) {
     ASSERT_NEAR(back.range, s.range, 1e-15 * 4 * s.range);
     ASSERT_NEAR(back.azimuth, s.azimuth, 1e-14);
     ASSERT_NEAR(back.elevation, s.elevation, 1e-14);
+  }
+}
+
+// Spherical polar (physics/ISO: range, polar angle from +z, azimuth), issue 18: known points of the
+// closed form x = r sin(theta) cos(az), y = r sin(theta) sin(az), z = r cos(theta).
+TEST(Coordinates, SphericalPolarKnownPoints) {
+  const SphericalPolar north = {7, 0, 1.234};  // theta = 0: +z, whatever the azimuth
+  EXPECT_LE((worldc::cartesian_from_spherical_polar(north) - Vec3(0, 0, 7)).norm(), 1e-15);
+  const SphericalPolar south = {7, kPi, 0};
+  EXPECT_LE((worldc::cartesian_from_spherical_polar(south) - Vec3(0, 0, -7)).norm(), 1e-14);
+  const SphericalPolar equator = {2, kPi / 2, kPi / 2};  // in the xy-plane, along +y
+  EXPECT_LE((worldc::cartesian_from_spherical_polar(equator) - Vec3(0, 2, 0)).norm(), 1e-15);
+  const SphericalPolar s = {100, kPi / 6, kPi / 3};  // (100 sin30 cos60, 100 sin30 sin60, 100 cos30)
+  EXPECT_LE((worldc::cartesian_from_spherical_polar(s) - Vec3(25, 25 * std::sqrt(3.0), 50 * std::sqrt(3.0))).norm(),
+            1e-13);
+  const SphericalPolar back = worldc::spherical_polar_from_cartesian(Vec3(-3, 0, -4));
+  EXPECT_NEAR(back.range, 5, 1e-15);
+  EXPECT_NEAR(back.polar_angle, kPi - std::atan2(3.0, 4.0), 1e-15);
+  EXPECT_EQ(back.azimuth, kPi);
+  const SphericalPolar up = worldc::spherical_polar_from_cartesian(Vec3(0, 0, 3));
+  EXPECT_EQ(up.polar_angle, 0);
+  EXPECT_EQ(up.azimuth, 0);
+  EXPECT_EQ(worldc::spherical_polar_from_cartesian(Vec3(0, 0, -3)).polar_angle, kPi);
+  const SphericalPolar origin = worldc::spherical_polar_from_cartesian(Vec3(0, 0, 0));
+  EXPECT_EQ(origin.range, 0);
+  EXPECT_EQ(origin.polar_angle, 0);
+  EXPECT_EQ(origin.azimuth, 0);
+}
+
+// The same point as the aerospace form with theta = pi/2 - el, and round trips within [0, pi].
+TEST(Coordinates, SphericalPolarIsSphericalWithTheComplementOfTheElevation) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1e4, 1e4);
+  for (int i = 0; i < 10000; ++i) {
+    const Vec3 v(u(rng), u(rng), u(rng));
+    const SphericalPolar p = worldc::spherical_polar_from_cartesian(v);
+    ASSERT_GE(p.range, 0);
+    ASSERT_GE(p.polar_angle, 0);
+    ASSERT_LE(p.polar_angle, kPi);
+    ASSERT_GT(p.azimuth, -kPi);
+    ASSERT_LE(p.azimuth, kPi);
+    ASSERT_LE((worldc::cartesian_from_spherical_polar(p) - v).norm(), 1e-15 * 4 * v.norm());
+    const Spherical s = worldc::spherical_from_cartesian(v);
+    ASSERT_NEAR(p.polar_angle, kPi / 2 - s.elevation, 1e-15 * 4);
+    ASSERT_EQ(p.azimuth, s.azimuth);
+    ASSERT_EQ(p.range, s.range);
   }
 }
 

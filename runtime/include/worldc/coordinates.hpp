@@ -18,12 +18,20 @@
  * is neither the physics/ISO form (polar angle from +z) nor the mathematics
  * form (the letters swapped).
  *
+ * Spherical polar, physics/ISO 80000-2 form (range r >= 0, polar angle
+ * theta from +z in [0, pi], azimuth az as above):
+ *
+ *     x = r sin(theta) cos(az),   y = r sin(theta) sin(az),   z = r cos(theta)
+ *
+ * so theta = pi/2 - el for the same point and azimuth.
+ *
  * Cylindrical (radius rho >= 0 from the z axis, azimuth az as above, z):
  *
  *     x = rho cos(az),   y = rho sin(az),   z = z
  *
  * Singular points: the inverse functions return azimuth = 0 on the z axis
- * (x = y = 0) and, for spherical, elevation = 0 at the origin.
+ * (x = y = 0) and, for spherical, elevation = 0 (spherical polar: polar
+ * angle = 0) at the origin.
  **********************************************************************/
 
 #ifndef WORLDC_COORDINATES_HPP
@@ -45,6 +53,18 @@ Vec3 cartesian_from_spherical(const Spherical& s);
  **********************************************************************/
 Spherical spherical_from_cartesian(const Vec3& v);
 
+/// (x, y, z) = r (sin theta cos az, sin theta sin az, cos theta) [m].  Any
+/// values are accepted; a negative range gives the opposite point.
+Vec3 cartesian_from_spherical_polar(const SphericalPolar& s);
+
+/**
+ * The spherical polar coordinates of v: range = |v| >= 0, polar angle =
+ * atan2(hypot(x, y), z) in [0, pi], azimuth = atan2(y, x) in (-pi, pi].  On
+ * the z axis azimuth = 0 (and polar angle = 0 or pi); at the origin range =
+ * polar angle = azimuth = 0.
+ **********************************************************************/
+SphericalPolar spherical_polar_from_cartesian(const Vec3& v);
+
 /// (x, y, z) = (rho cos az, rho sin az, z) [m].
 Vec3 cartesian_from_cylindrical(const Cylindrical& c);
 
@@ -52,6 +72,7 @@ Vec3 cartesian_from_cylindrical(const Cylindrical& c);
 // code uses, for the reason given in transform.hpp ("Parts of poses, in place").
 void to_vec3(const Cartesian& c, Vec3& v);
 void cartesian_from_spherical(const Spherical& s, Vec3& v);
+void cartesian_from_spherical_polar(const SphericalPolar& s, Vec3& v);
 void cartesian_from_cylindrical(const Cylindrical& c, Vec3& v);
 
 /// The cylindrical coordinates of v: radius = hypot(x, y) >= 0, azimuth =

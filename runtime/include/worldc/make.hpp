@@ -19,6 +19,12 @@ inline Spherical spherical(double range, double azimuth, double elevation)
     return s;
 }
 
+inline SphericalPolar spherical_polar(double range, double polar_angle, double azimuth)
+{
+    SphericalPolar s = {range, polar_angle, azimuth};
+    return s;
+}
+
 inline Cylindrical cylindrical(double radius, double azimuth, double z)
 {
     Cylindrical c = {radius, azimuth, z};

@@ -67,6 +67,12 @@ Point<F> point_from(const Spherical& s)
 }
 
 template <class F>
+Point<F> point_from(const SphericalPolar& s)
+{
+    return Point<F>(cartesian_from_spherical_polar(s));
+}
+
+template <class F>
 Point<F> point_from(const Cylindrical& c)
 {
     return Point<F>(cartesian_from_cylindrical(c));
@@ -88,6 +94,7 @@ class Position : public Components3 {
 public:
     explicit Position(const Vec3& xyz) : Components3(xyz) {}
     Spherical spherical() const { return spherical_from_cartesian(xyz()); }
+    SphericalPolar spherical_polar() const { return spherical_polar_from_cartesian(xyz()); }
     Cylindrical cylindrical() const { return cylindrical_from_cartesian(xyz()); }
 };
 

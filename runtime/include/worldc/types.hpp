@@ -50,6 +50,14 @@ struct Spherical {
   double elevation;  ///< el, from the xy-plane toward +z [rad]
 };
 
+/// Spherical coordinates, physics (ISO 80000-2) form (see coordinates.hpp):
+/// x = r sin(theta) cos(az), y = r sin(theta) sin(az), z = r cos(theta).
+struct SphericalPolar {
+  double range;        ///< r >= 0 [m]
+  double polar_angle;  ///< theta, from +z, [0, pi] [rad]
+  double azimuth;      ///< az, in the xy-plane from +x toward +y [rad]
+};
+
 /// Cylindrical coordinates (see coordinates.hpp):
 /// x = rho cos(az), y = rho sin(az), z = z.
 struct Cylindrical {
