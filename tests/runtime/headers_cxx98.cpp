@@ -18,6 +18,7 @@ namespace {
 // C++98 aggregate initialisation of every POD.
 const worldc::Cartesian cartesian = {1.0, 2.0, 3.0};
 const worldc::Spherical spherical = {1.0, 0.5, -0.25};
+const worldc::SphericalPolar spherical_polar = {1.0, 1.8, 0.5};
 const worldc::Cylindrical cylindrical = {1.0, 0.5, 2.0};
 const worldc::Geodetic geodetic = {0.7, -1.2, 350.0};
 const worldc::Euler321 euler = {0.1, 0.2, 0.3};
@@ -41,9 +42,10 @@ bool worldc_headers_cxx98_synchronize(worldc::Transform& T_ecef_body, worldc::St
       worldc::rotation_ecef_from_ned(geodetic.latitude, geodetic.longitude);
   const worldc::Mat3 R_ned_body = worldc::rotation_from_euler321(euler);
   const worldc::Transform T_ecef_ned(R_ecef_ned, worldc::ecef_from_geodetic(geodetic));
-  const worldc::Transform T_ned_body(R_ned_body, worldc::to_vec3(cartesian) +
-                                                     worldc::cartesian_from_spherical(spherical) +
-                                                     worldc::cartesian_from_cylindrical(cylindrical));
+  const worldc::Vec3 offset = worldc::to_vec3(cartesian) + worldc::cartesian_from_spherical(spherical) +
+                              worldc::cartesian_from_spherical_polar(spherical_polar) +
+                              worldc::cartesian_from_cylindrical(cylindrical);
+  const worldc::Transform T_ned_body(R_ned_body, offset);
   T_ecef_body = T_ecef_ned * T_ned_body;
   const worldc::Transform T_body_ned = worldc::relative(T_ecef_body, T_ecef_ned);
   const worldc::Cartesian c = worldc::to_cartesian(T_body_ned.inverse().apply(worldc::Vec3::Zero()));
