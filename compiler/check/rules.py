@@ -175,21 +175,10 @@ def _query(world: model.Model, query: model.Query, sink: Sink) -> None:
             sink.error("E310", f"the {negative} of the point of query '{query.name}' is negative", query.at.span)
 
 
-# The angles whose domain (kinds/domains.py) a constant is checked against here, not only at run time, and
-# why a value outside is wrong. A polar angle written into an elevation is the likely mistake.
-_BOUNDED_ANGLES = {
-    "latitude": "",
-    "elevation": ("an elevation is measured from the x-y plane; a polar angle from +z is given with "
-                  "'spherical_polar (range, polar_angle, azimuth)'"),
-    "polar_angle": ("a polar angle is measured from +z; an elevation from the x-y plane is given with "
-                    "'spherical (range, azimuth, elevation)'"),
-}
-
-
 def _angle_out_of_range(position: model.Coordinates, whose: str) -> str:
     """The message for constant coordinates whose bounded angle lies outside its domain, else ''."""
     for component, value in zip(coordinates.KINDS[position.kind].components, position.values):
-        why = _BOUNDED_ANGLES.get(component.domain)
+        why = component.constant_check  # the registry says which constants are checked here, and why
         domain = domains.DOMAINS.get(component.domain)
         if why is not None and not domain.contains(value):
             name = component.name.replace("_", " ")

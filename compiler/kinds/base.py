@@ -13,6 +13,9 @@ class Component:
     name: str
     unit: str  # unit kind (compiler/kinds/units.py), its SI unit is the unit of the input
     domain: str  # run-time domain of an input (compiler/kinds/domains.py); '' when checked otherwise (a quaternion)
+    # A constant is checked against that domain at compile time too (E310), with this reason ('' for none);
+    # None: only inputs are (a bounded angle is where a value from another convention is the likely mistake).
+    constant_check: str | None = None
 
 
 @dataclass(frozen=True)

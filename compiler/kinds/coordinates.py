@@ -28,6 +28,10 @@ class CoordinateKind:
         return tuple((c.name, c.unit) for c in self.components)
 
 
+_ELEVATION_WHY = ("an elevation is measured from the x-y plane; a polar angle from +z is given with "
+                  "'spherical_polar (range, polar_angle, azimuth)'")
+_POLAR_WHY = "a polar angle is measured from +z; an elevation from the x-y plane is given with 'spherical (range, azimuth, elevation)'"
+
 KINDS: dict[str, CoordinateKind] = {
     k.name: k
     for k in (
@@ -39,7 +43,7 @@ KINDS: dict[str, CoordinateKind] = {
             "x, y, z along the parent's axes"),
         CoordinateKind(
             "spherical",
-            (Component("range", "length", "length"), Component("azimuth", "angle", "angle"), Component("elevation", "angle", "elevation")),
+            (Component("range", "length", "length"), Component("azimuth", "angle", "angle"), Component("elevation", "angle", "elevation", _ELEVATION_WHY)),
             "worldc::Spherical", "worldc::spherical", "worldc::cartesian_from_spherical",
             Reader(tuple(Read(c, u, c) for c, u in (("range", "length"), ("azimuth", "angle"), ("elevation", "angle"))), method="spherical"),
             "range, azimuth from x toward y, elevation toward +z", nonnegative="range"),
@@ -48,7 +52,7 @@ KINDS: dict[str, CoordinateKind] = {
             # a value's meaning never depends on a setting; 'range' as in 'spherical' (|v|: cylindrical's
             # 'radius' is the distance from the z axis), and a polar angle of its own domain, [0, pi].
             "spherical_polar",
-            (Component("range", "length", "length"), Component("polar_angle", "angle", "polar_angle"),
+            (Component("range", "length", "length"), Component("polar_angle", "angle", "polar_angle", _POLAR_WHY),
              Component("azimuth", "angle", "angle")),
             "worldc::SphericalPolar", "worldc::spherical_polar", "worldc::cartesian_from_spherical_polar",
             Reader(tuple(Read(c, u, c) for c, u in (("range", "length"), ("polar_angle", "angle"), ("azimuth", "angle"))),
@@ -62,7 +66,7 @@ KINDS: dict[str, CoordinateKind] = {
             "radius, azimuth from x toward y, z", nonnegative="radius"),
         CoordinateKind(
             "wgs84",
-            (Component("latitude", "angle", "latitude"), Component("longitude", "angle", "angle"), Component("height", "length", "height")),
+            (Component("latitude", "angle", "latitude", ""), Component("longitude", "angle", "angle"), Component("height", "length", "height")),
             "worldc::Geodetic", "worldc::geodetic", "worldc::ecef_from_geodetic",
             Reader(tuple(Read(c, u, c) for c, u in (("latitude", "angle"), ("longitude", "angle"), ("height", "length"))),
                    function="worldc::geodetic"),

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from . import coordinates
 from .base import Read, Reader
 
 # Every clause, in the order messages list them; `at` and `from` take several words, the others one.
@@ -71,9 +72,10 @@ KINDS: dict[str, QueryKind] = {
     for k in (
         _kind("pose", "frame", ("of", "relative_to", "in", "as"), ("of", "relative_to", "in"),
               "'pose of A relative_to B in C [as quaternion_wxyz|euler321|matrix]'", "pose", representations=_ORIENTATIONS),
+        # Every coordinate kind is a representation of a position (the registry's order, cartesian first).
         _kind("position", "frame", ("of", "at", "relative_to", "in", "as"), ("of", "relative_to", "in"),
-              "'position of A [at COORDINATES] relative_to B in C [as cartesian|spherical|spherical_polar|cylindrical|wgs84]'",
-              "position", representations=("cartesian", "spherical", "spherical_polar", "cylindrical", "wgs84")),
+              f"'position of A [at COORDINATES] relative_to B in C [as {'|'.join(coordinates.KINDS)}]'",
+              "position", representations=tuple(coordinates.KINDS)),
         _kind("distance", "frame", ("of", "at", "relative_to"), ("of", "relative_to"),
               "'distance of A [at COORDINATES] relative_to B'", "position",
               result="Distance", result_frames=("of", "relative_to"), reader=Reader((Read("", "length", "value", call=True),)),
