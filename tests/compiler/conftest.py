@@ -48,3 +48,30 @@ def cache(tmp_path_factory) -> dict[str, str]:
 @pytest.fixture(params=EXAMPLES, ids=[p.stem for p in EXAMPLES])
 def example(request) -> Path:
     return request.param
+
+
+def euler321(yaw: float, pitch: float, roll: float):
+    """R_parent_frame of aerospace 3-2-1 Euler angles (dsl/REFERENCE.md §3.2), by numpy, for the tests'
+    independent computations."""
+    import math
+
+    import numpy as np
+
+    cy, sy, cp, sp, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch), math.cos(roll), math.sin(roll)
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1.0]])
+    ry = np.array([[cp, 0, sp], [0, 1.0, 0], [-sp, 0, cp]])
+    rx = np.array([[1.0, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    return rz @ ry @ rx
+
+
+def run_csv(folder: Path, cache: dict, world: str, columns: list[str], rows: list) -> tuple[subprocess.CompletedProcess, Path]:
+    """`worldc run` of the world text over a CSV of `columns` and `rows`, in `folder`: the process and the
+    output file (read it with csv.DictReader when the run succeeded)."""
+    import csv
+
+    path = folder / "w.world"
+    path.write_text(world)
+    inputs, output = folder / "in.csv", folder / "out.csv"
+    with open(inputs, "w", newline="") as handle:
+        csv.writer(handle).writerows([columns] + rows)
+    return run_worldc("run", str(path), "--inputs", str(inputs), "-o", str(output), env=cache), output

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from conftest import run_worldc
+from conftest import euler321, run_csv, run_worldc
 
 WORLD = """world d
 frame A : RootFrame
@@ -29,21 +29,8 @@ COLUMNS = ["t", "B.position.x", "B.position.y", "B.position.z", "B.orientation.y
            "B.orientation.roll", "point_of_b.at.x", "point_of_b.at.y", "point_of_b.at.z"]
 
 
-def _euler(yaw, pitch, roll):
-    cy, sy, cp, sp, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch), math.cos(roll), math.sin(roll)
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1.0]])
-    ry = np.array([[cp, 0, sp], [0, 1.0, 0], [-sp, 0, cp]])
-    rx = np.array([[1.0, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    return rz @ ry @ rx
-
-
 def _run(tmp_path, cache, rows):
-    world = tmp_path / "d.world"
-    world.write_text(WORLD)
-    inputs, output = tmp_path / "in.csv", tmp_path / "out.csv"
-    with open(inputs, "w", newline="") as handle:
-        csv.writer(handle).writerows([COLUMNS] + rows)
-    done = run_worldc("run", str(world), "--inputs", str(inputs), "-o", str(output), env=cache)
+    done, output = run_csv(tmp_path, cache, WORLD, COLUMNS, rows)
     assert done.returncode == 0, done.stderr
     with open(output) as handle:
         return list(csv.DictReader(handle))
@@ -71,9 +58,9 @@ def test_distance_matches_numpy_for_random_poses(tmp_path, cache):
     a = np.array([3.0, 4.0, 0.0])
     az = math.radians(30)
     c_in_b = 10 * np.array([math.cos(az), math.sin(az), 0.0])
-    R_b_c = _euler(0, math.radians(45), 0)
+    R_b_c = euler321(0, math.radians(45), 0)
     for row, got in zip(rows, out):
-        p_b, R_b, point = np.array(row[1:4]), _euler(*row[4:7]), np.array(row[7:10])
+        p_b, R_b, point = np.array(row[1:4]), euler321(*row[4:7]), np.array(row[7:10])
         c = p_b + R_b @ c_in_b
         expected = {"a_from_b": np.linalg.norm(a - p_b),
                     "point_of_b": np.linalg.norm(p_b + R_b @ point - a),

@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import run_worldc
+from conftest import euler321, run_csv
 
 WORLD = """world sp
 frame A : RootFrame
@@ -36,22 +36,8 @@ def _polar(r, theta, azimuth):
     return r * np.array([math.sin(theta) * math.cos(azimuth), math.sin(theta) * math.sin(azimuth), math.cos(theta)])
 
 
-def _euler(yaw, pitch, roll):
-    cy, sy, cp, sp, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch), math.cos(roll), math.sin(roll)
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1.0]])
-    ry = np.array([[cp, 0, sp], [0, 1.0, 0], [-sp, 0, cp]])
-    rx = np.array([[1.0, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    return rz @ ry @ rx
-
-
 def _run(tmp_path, cache, rows):
-    world = tmp_path / "sp.world"
-    world.write_text(WORLD)
-    inputs, output = tmp_path / "in.csv", tmp_path / "out.csv"
-    with open(inputs, "w", newline="") as handle:
-        csv.writer(handle).writerows([COLUMNS] + rows)
-    done = run_worldc("run", str(world), "--inputs", str(inputs), "-o", str(output), env=cache)
-    return done, output
+    return run_csv(tmp_path, cache, WORLD, COLUMNS, rows)
 
 
 def _vector(row, name):
@@ -83,7 +69,7 @@ def test_spherical_polar_positions_match_the_closed_form(tmp_path, cache):
     assert np.allclose(_vector(out[1], "p"), [-2, 0, -5], rtol=0, atol=1e-14)
     for row, given in zip(out, rows):
         _, r, theta, azimuth, yaw, pitch, roll, pr, ptheta, pazimuth = given
-        origin, rotation = _polar(r, theta, azimuth), _euler(yaw, pitch, roll)
+        origin, rotation = _polar(r, theta, azimuth), euler321(yaw, pitch, roll)
         scale = 1 + abs(r)
         want_c = origin + rotation @ _polar(10, math.radians(120), math.radians(-45))
         assert np.allclose(_vector(row, "c"), want_c, rtol=0, atol=1e-13 * scale)
