@@ -322,24 +322,6 @@ def _checked(plan: QueryPlan, query: model.Query) -> QueryPlan:
 _ZERO_OF = {"twist": Make(TWIST), "wrench": Make(T("Wrench"))}
 
 
-def _summary(frame: model.Frame) -> str:
-    parts = []
-    if frame.ellipsoid:
-        parts.append(f"ellipsoid {frame.ellipsoid}")
-    if frame.position is not None:
-        parts.append(f"position {frame.position.kind}" + (" input" if frame.position.is_input else ""))
-    if frame.orientation is not None:
-        parts.append(f"orientation {frame.orientation.kind}" + (" input" if frame.orientation.is_input else ""))
-    kind = "moving" if frame.moving else "fixed"
-    return f"{kind} relative to '{frame.pose_parent}'" + (": " + ", ".join(parts) if parts else "")
-
-
-def _position_comment(frame: model.Frame) -> str:
-    kind = frame.position.kind
-    units = ", ".join(f"{c.name} [{SI_UNIT[c.unit]}]" for c in coordinates.KINDS[kind].components)
-    return f"of O_{frame.name} relative to {frame.pose_parent}: {units}"
-
-
 def _read_columns(query: str, result, kind, prefix: str, meaning: str = "") -> tuple[Column, ...]:
     """The columns of a result in the representation `kind` (a coordinate or orientation kind): each read
     of its reader, applied to the result, to a method of it, or to a runtime function of it."""
