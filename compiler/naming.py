@@ -78,10 +78,6 @@ def typedef(query: str) -> str:
     return f"{query}_type"
 
 
-def wind_member(wind: str) -> str:
-    return member(f"wind_{wind}")
-
-
 def grid_data(wind: str) -> str:
     """The constant array of a gridded wind field's values, in the source's anonymous namespace."""
     return f"grid_{wind}"

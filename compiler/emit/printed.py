@@ -101,14 +101,33 @@ class World:
     sources: tuple[SourceText, ...]
 
 
+@dataclass(frozen=True)
+class Driver:
+    """What run's driver prints: the world's columns and the calls of its queries."""
+
+    source_path: str
+    regenerate: str
+    header: str
+    namespace: str
+    input_columns: tuple[Column, ...]
+    queries: tuple[Query, ...]
+
+
+def _columns(spell: Speller, items) -> tuple[Column, ...]:
+    return tuple(Column(c.name, c.unit, c.description, spell.expr(c.read), spell.expr(c.check) if c.check else "")
+                 for c in items)
+
+
+def driver(plan) -> Driver:
+    """The driver's part of the plan, spelled (the world's functions are not: the driver only calls them)."""
+    spell = Speller(plan.namespace)
+    return Driver(plan.source_path, plan.regenerate, plan.header, plan.namespace, _columns(spell, plan.input_columns),
+                  tuple(_query(spell, q) for q in plan.queries))
+
+
 def world(plan) -> World:
     spell = Speller(plan.namespace)
-
-    def columns(items) -> tuple[Column, ...]:
-        return tuple(Column(c.name, c.unit, c.description, spell.expr(c.read), spell.expr(c.check) if c.check else "")
-                     for c in items)
-
-    queries = tuple(_query(spell, q, columns) for q in plan.queries)
+    queries = tuple(_query(spell, q) for q in plan.queries)
     groups = tuple(Group(g.frame, tuple(Declared(spell.declaration(f), f.comment) for f in g.fields)) for g in plan.input_groups)
     blocks = tuple(Group(b.type, tuple(Declared(spell.declaration(m), m.comment) for m in b.members)) for b in plan.member_blocks)
     sections = tuple(Group(s.title, tuple(Declared(spell.declaration(m), m.comment) for m in s.members))
@@ -129,11 +148,11 @@ def world(plan) -> World:
         surfaces=plan.surfaces, winds=plan.winds,
         wgs84_frames=tuple(spell.type(ir.FrameTag(f.name, qualified=True)) for f in plan.wgs84_frames),
         input_groups=groups, inputs_parts=tuple(p.name for p in plan.inputs_body.parts), queries=queries,
-        input_columns=columns(plan.input_columns), blocks=blocks, private_functions=tuple(private), sections=sections,
+        input_columns=_columns(spell, plan.input_columns), blocks=blocks, private_functions=tuple(private), sections=sections,
         check_parts=check_parts, sources=sources)
 
 
-def _query(spell: Speller, q, columns) -> Query:
+def _query(spell: Speller, q) -> Query:
     declared = q.typedef or "void"
     return Query(
         name=q.name, description=q.description, checked=q.checked,
@@ -141,10 +160,10 @@ def _query(spell: Speller, q, columns) -> Query:
         typedef_line=f"typedef {spell.type(q.return_type)} {q.typedef};" if q.typedef else "",
         typedef=q.typedef,
         argument_variables=tuple(Typed(spell.type(v.type), v.name) for v in q.argument_variables),
-        argument_columns=columns(q.argument_columns),
+        argument_columns=_columns(spell, q.argument_columns),
         argument_checks=tuple(spell.expr(c) for c in q.argument_checks),
         argument_expr=spell.list(q.arguments),
-        output_columns=columns(q.output_columns))
+        output_columns=_columns(spell, q.output_columns))
 
 
 def _data(spell: Speller, plan) -> tuple[tuple[str, ...], ...]:

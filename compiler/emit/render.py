@@ -48,7 +48,7 @@ def emit_world(plan) -> dict[str, str]:
 
 def emit_driver(plan) -> str:
     """The program behind `worldc run`: the world's CSV columns and query calls for the runtime's driver."""
-    return render("driver.cpp.j2", plan=printed.world(plan))
+    return render("driver.cpp.j2", plan=printed.driver(plan))
 
 
 def emit_graph(plan) -> str:

@@ -125,7 +125,6 @@ class Speller:
         ir.Element: _element,
         ir.Make: lambda self, n: f"{self.type(n.type)}({self.list(n.args)})",
         ir.Braced: lambda self, n: "{" + self.list(n.items) + "}",
-        ir.AddressOf: lambda self, n: f"&{self.expr(n.of)}",
         ir.Binary: _binary,
     }
 

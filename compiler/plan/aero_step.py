@@ -41,7 +41,7 @@ class AeroPlanning:
         for wind in self.world.winds:
             pose = self._relative(name, wind.frame)
             local = _apply(pose, Local("p"))
-            loop.append(Assign(w, _rotated(self._rotation(name, wind.frame), Method(Member(naming.wind_member(wind.name)), "at", (local,))),
+            loop.append(Assign(w, _rotated(self._rotation(name, wind.frame), Method(self.wind_members[wind.name], "at", (local,))),
                                "+", f"wind '{wind.name}'"))
         loop.append(Assign(Element(Member(binding.winds_member), (i,), subscript=True), w if self.world.winds else _ZERO))
         lines.append(Loop(Integer(binding.strips), tuple(loop)))

@@ -188,11 +188,6 @@ class Binary:
     right: object
 
 
-@dataclass(frozen=True)
-class AddressOf:
-    of: object
-
-
 # --- statements ---------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Store:

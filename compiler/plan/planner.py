@@ -84,6 +84,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
         self.reads: dict[str, list[str]] = {}  # a part's member name: the members of its inputs
         self.positions = {f.name: k for k, f in enumerate(self._tree_order())}
         self.query_positions = {q.name: k for k, q in enumerate(world.queries)}
+        self.wind_members: dict[str, Member] = {}  # each wind field's member (its binding's), for its readers
 
     def run(self) -> Plan:
         order = self._tree_order()
@@ -99,6 +100,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
         for wind in self.world.winds:
             binding = plan_wind.bind(wind, self._name(f"wind_{wind.name}"))
             winds.append(binding)
+            self.wind_members[wind.name] = Member(binding.member)
             if binding.input_fields:
                 groups.append(InputGroup(wind.name, binding.input_fields))
             for column, unit, meaning, domain in binding.columns:

@@ -157,7 +157,7 @@ class QueryPlanning:
                 local = _ZERO if pose.p is None else pose.p.expr
             else:
                 local = _apply(pose, coordinates)
-            lines.append(Assign(w, _rotated(self._rotation(axes, wind.frame), Method(Member(naming.wind_member(wind.name)), "at", (local,))),
+            lines.append(Assign(w, _rotated(self._rotation(axes, wind.frame), Method(self.wind_members[wind.name], "at", (local,))),
                                 "+", f"wind '{wind.name}'"))
         if relative:
             earth = self.earth
