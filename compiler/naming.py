@@ -74,6 +74,46 @@ def pose_part(rotation: bool, reference: str, frame: str) -> str:
     return f"{'R' if rotation else 'p'}_{reference}_{frame}"
 
 
+def twist(top: str, frame: str) -> str:
+    """The base of the member holding the twist of `frame` relative to its twist ancestor `top`."""
+    return f"twist_{top}_{frame}"
+
+
+def motion_constant(which: str, frame: str) -> str:
+    """The base of the member holding a frame's constant velocity or angular velocity."""
+    return f"{which}_{frame}"
+
+
+def query_point(query: str) -> str:
+    """The base of the member holding a query's constant `at` point."""
+    return f"point_{query}"
+
+
+def wind_field(wind: str) -> str:
+    """The base of the member holding a wind field."""
+    return f"wind_{wind}"
+
+
+def lifting_line(aero: str) -> tuple[str, str]:
+    """The bases of an aero element's lifting line and of the winds at its control points."""
+    return f"aero_{aero}", f"aero_wind_{aero}"
+
+
+def section_input(k: int) -> str:
+    """The input field of section k (from 1) of a deforming surface."""
+    return f"section_{k}"
+
+
+def body_part(function: str, k: int) -> str:
+    """Part k (from 1) of a long function body, a private member function."""
+    return f"{function}_{k}_"
+
+
+def member_block(section: str, k: int) -> str:
+    """Base class k (from 1) of the View that holds members of a large section."""
+    return f"View{section}_{k}_"
+
+
 def typedef(query: str) -> str:
     return f"{query}_type"
 

@@ -20,7 +20,8 @@ class AeroPlanning:
 
     def _aero_binding(self, element: model.Aero) -> AeroBinding:
         name = element.name
-        return bind(element, self.world.surfaces_of(name), self._name(f"aero_{name}"), self._name(f"aero_wind_{name}"))
+        line, winds = naming.lifting_line(name)
+        return bind(element, self.world.surfaces_of(name), self._name(line), self._name(winds))
 
     def _aero_step(self, element: model.Aero, groups, defaults, columns, checks) -> AeroBinding:
         """Each step of an aero element's lifting line: the new sections of its deforming surfaces, the
@@ -69,7 +70,7 @@ class AeroPlanning:
         name = surface.name
         fields, sections = [], []
         for k, section in enumerate(surface.sections, start=1):
-            field = f"section_{k}"
+            field = naming.section_input(k)
             fields.append(Variable(T("Section"), field, f"section {k}: quarter-chord point [m], chord [m], twist [rad]"))
             values = tuple(Number(v) for v in (*section.point, section.chord, section.twist))
             defaults.append(Assign(Field(Member(name), field), Call("aero_section", values)))

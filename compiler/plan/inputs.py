@@ -105,7 +105,7 @@ class InputPlanning:
             argument = Make(T("Point", FrameTag(subject, qualified=True)), (Call(f"{kind}.to_cartesian", (Local(variable),)),))
             return (Method(Local("at"), "xyz"), (Param(T("Point", FrameTag(subject)), "at"),), (Variable(T(kind), variable),),
                     columns, (argument,))
-        member = self._member(self.constants, VEC3, f"point_{name}", f"the point of query '{name}', in {subject} coordinates",
+        member = self._member(self.constants, VEC3, naming.query_point(name), f"the point of query '{name}', in {subject} coordinates",
                               (1, self.query_positions[name], 0, "point", "", ()))
         self.constant_init.append(_stored(member, *_literal_position(query.at.kind, query.at.values)))
         return member, (), (), (), ()

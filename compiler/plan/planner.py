@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from .. import naming
 from ..resolve import model
 from ..resolve.model import ROOT
 from . import sources as plan_sources
@@ -98,7 +99,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
         groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
         for wind in self.world.winds:
-            binding = plan_wind.bind(wind, self._name(f"wind_{wind.name}"))
+            binding = plan_wind.bind(wind, self._name(naming.wind_field(wind.name)))
             winds.append(binding)
             self.wind_members[wind.name] = Member(binding.member)
             if binding.input_fields:

@@ -5,11 +5,12 @@ and the small helpers that build them: bodies split for g++, stored results, the
 from __future__ import annotations
 
 from dataclasses import dataclass
-
-from ..kinds import domains
-from .ir import (MAT3, VEC3, Call, Do, FrameTag, Invoke, Local, Member, Number, Param, Store, Text, Type, Variable, Zero, lines as statement_lines, reads_inputs)
-
 from typing import TYPE_CHECKING
+
+from .. import naming
+from ..kinds import domains
+from .ir import (MAT3, VEC3, Call, Do, FrameTag, Invoke, Local, Member, Number, Param, Store, Text, Type, Variable, Zero,
+                 lines as statement_lines, reads_inputs)
 
 if TYPE_CHECKING:  # annotations only: these modules build on the records
     from . import aero as plan_aero
@@ -80,7 +81,7 @@ def _blocks(members: list[Variable], section: str) -> tuple[MemberBlock, ...]:
     """() when the section fits in the View itself, else all its members in blocks."""
     if len(members) <= BLOCK_MEMBERS:
         return ()
-    return tuple(MemberBlock(f"View{section}_{k // BLOCK_MEMBERS + 1}_", tuple(members[k:k + BLOCK_MEMBERS]))
+    return tuple(MemberBlock(naming.member_block(section, k // BLOCK_MEMBERS + 1), tuple(members[k:k + BLOCK_MEMBERS]))
                  for k in range(0, len(members), BLOCK_MEMBERS))
 
 
@@ -148,7 +149,7 @@ def _body(groups: list[list], name: str, args: tuple, limit: int = BODY_LIMIT, r
         known = None if reads is None else reads[k]
         chunk_reads[-1] = chunk_reads[-1] or (known if known is not None else reads_inputs(group))
         size += group_size
-    parts = tuple(BodyPart(f"{name}_{k}_", tuple(chunk), read) for k, (chunk, read) in enumerate(zip(chunks, chunk_reads), start=1))
+    parts = tuple(BodyPart(naming.body_part(name, k), tuple(chunk), read) for k, (chunk, read) in enumerate(zip(chunks, chunk_reads), start=1))
     return Body(tuple(Do(Invoke(part.name, args)) for part in parts), parts)
 
 

@@ -5,6 +5,7 @@ reduced at the frame's origin, in the ancestor's axes: one member per pair, comp
 from __future__ import annotations
 
 
+from .. import naming
 from ..resolve import model
 from .ir import TWIST, VEC3, Assign, Call, Input, Make, Member, Number
 
@@ -44,7 +45,7 @@ class TwistPlanning:
         else:
             key = (frame.name, which)
             if key not in self.motion_constants:
-                member = self._member(self.constants, VEC3, f"{which}_{frame.name}",
+                member = self._member(self.constants, VEC3, naming.motion_constant(which, frame.name),
                                       f"{which} of '{frame.name}' in {motion.in_frame} axes (constant)",
                                       (0, self._position(frame.name), -2, which, "", ()))
                 self.constant_init.append(_stored(member, *_literal_position("cartesian", motion.values)))
@@ -75,7 +76,7 @@ class TwistPlanning:
                     value = local
                 else:
                     value = Call("chain_twist", (above, self._origin(top, parent), self._origin(top, node), local or Make(TWIST)))
-                result = self._member(self.twist_members, TWIST, f"twist_{top}_{node}",
+                result = self._member(self.twist_members, TWIST, naming.twist(top, node),
                                       f"twist of '{node}' relative to '{top}', at O_{node}, in {top} axes",
                                       (0, self._position(node), self._position(top), "twist", "", ()))
                 self.twist_updates.append(Assign(result, value))
