@@ -30,7 +30,7 @@ class Source:
         return ""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Span:
     """A 1-based line and column and a length in characters (at least 1 for the caret)."""
 

@@ -60,7 +60,7 @@ class Typed:
 
 @dataclass(frozen=True)
 class Query:
-    """A query as the header, the source and run's driver print it."""
+    """A query as the header declares it."""
 
     name: str
     description: str
@@ -68,7 +68,16 @@ class Query:
     declaration: str  # in the View
     typedef_line: str  # 'typedef T NAME_type;' ('' for an array query)
     typedef: str  # NAME_type ('' for an array query)
-    argument_variables: tuple[Typed, ...]  # run: its argument structs
+
+
+@dataclass(frozen=True)
+class DriverQuery:
+    """A query as run's driver calls it: its arguments from columns, its result to columns."""
+
+    name: str
+    checked: bool
+    typedef: str
+    argument_variables: tuple[Typed, ...]  # its argument structs
     argument_columns: tuple[Column, ...]
     argument_checks: tuple[str, ...]
     argument_expr: str
@@ -93,7 +102,6 @@ class World:
     input_groups: tuple[Group, ...]  # title: the struct's name
     inputs_parts: tuple[str, ...]  # private functions of Inputs
     queries: tuple[Query, ...]
-    input_columns: tuple[Column, ...]
     blocks: tuple[Group, ...]  # base classes of the View (title: the class name)
     private_functions: tuple[Declared, ...]  # the View's private member functions besides step
     sections: tuple[Group, ...]  # the View's members, declared in it
@@ -110,7 +118,7 @@ class Driver:
     header: str
     namespace: str
     input_columns: tuple[Column, ...]
-    queries: tuple[Query, ...]
+    queries: tuple[DriverQuery, ...]
 
 
 def _columns(spell: Speller, items) -> tuple[Column, ...]:
@@ -122,7 +130,7 @@ def driver(plan) -> Driver:
     """The driver's part of the plan, spelled (the world's functions are not: the driver only calls them)."""
     spell = Speller(plan.namespace)
     return Driver(plan.source_path, plan.regenerate, plan.header, plan.namespace, _columns(spell, plan.input_columns),
-                  tuple(_query(spell, q) for q in plan.queries))
+                  tuple(_driver_query(spell, q) for q in plan.queries))
 
 
 def world(plan) -> World:
@@ -148,17 +156,20 @@ def world(plan) -> World:
         surfaces=plan.surfaces, winds=plan.winds,
         wgs84_frames=tuple(spell.type(ir.FrameTag(f.name, qualified=True)) for f in plan.wgs84_frames),
         input_groups=groups, inputs_parts=tuple(p.name for p in plan.inputs_body.parts), queries=queries,
-        input_columns=_columns(spell, plan.input_columns), blocks=blocks, private_functions=tuple(private), sections=sections,
+        blocks=blocks, private_functions=tuple(private), sections=sections,
         check_parts=check_parts, sources=sources)
 
 
 def _query(spell: Speller, q) -> Query:
-    declared = q.typedef or "void"
     return Query(
         name=q.name, description=q.description, checked=q.checked,
-        declaration=f"{declared} {q.name}({spell.parameters(q.parameters)}) const;",
-        typedef_line=f"typedef {spell.type(q.return_type)} {q.typedef};" if q.typedef else "",
-        typedef=q.typedef,
+        declaration=f"{q.typedef or 'void'} {q.name}({spell.parameters(q.parameters)}) const;",
+        typedef_line=f"typedef {spell.type(q.return_type)} {q.typedef};" if q.typedef else "", typedef=q.typedef)
+
+
+def _driver_query(spell: Speller, q) -> DriverQuery:
+    return DriverQuery(
+        name=q.name, checked=q.checked, typedef=q.typedef,
         argument_variables=tuple(Typed(spell.type(v.type), v.name) for v in q.argument_variables),
         argument_columns=_columns(spell, q.argument_columns),
         argument_checks=tuple(spell.expr(c) for c in q.argument_checks),

@@ -30,7 +30,7 @@ BODY_LIMIT = 250
 BLOCK_MEMBERS = 1000
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class FramePlan:
     name: str
     tag: FrameTag
@@ -42,13 +42,13 @@ class FramePlan:
     wgs84: bool  # an Earth-centred, Earth-fixed frame of WGS-84 (worldc::IsWgs84Frame is defined for it)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class InputGroup:
     frame: str
     fields: tuple[Variable, ...]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Column:
     """One scalar of run's CSV and describe's listing; `read` is where the driver reads or writes it."""
 
@@ -59,7 +59,7 @@ class Column:
     check: Call | None = None  # query arguments: the call that validates the value (inputs: Plan.checks)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class MemberBlock:
     """A base class of the View that holds BLOCK_MEMBERS members of a large section (the View's functions
     name them as its own)."""
@@ -68,7 +68,7 @@ class MemberBlock:
     members: tuple[Variable, ...]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Section:
     """A titled group of the View's members, declared in the View itself unless held by blocks."""
 
@@ -98,19 +98,19 @@ def _literal_position(kind: str, values) -> tuple[str, Call]:
     return f"{kind}.to_cartesian", Call(f"{kind}.maker", tuple(Number(v) for v in values))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Check:
     call: Call
     setup: tuple = ()  # statements before the call (its local arrays)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class EdgeUpdate:
     frame: str
     statements: tuple
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class BodyPart:
     """A private member function that holds one consecutive part of a long function body."""
 
@@ -119,7 +119,7 @@ class BodyPart:
     reads_inputs: bool
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Body:
     """The statements of one generated function (View::View, View::step, World::synchronize's checks),
     comments included: all of them, or, when split, the calls of its `parts`."""
@@ -153,7 +153,7 @@ def _body(groups: list[list], name: str, args: tuple, limit: int = BODY_LIMIT, r
     return Body(tuple(Do(Invoke(part.name, args)) for part in parts), parts)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class QueryPlan:
     name: str
     description: str  # the query in words, for the comment
@@ -176,7 +176,7 @@ class QueryPlan:
         return tuple(c.check for c in self.argument_columns if c.check)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Plan:
     world: str
     namespace: str

@@ -1,8 +1,9 @@
 """Stage 1, parse: the bytes of a .world file to a syntax tree (`syntax.File`), or located syntax errors.
 
 The only stage that reads a file. The grammar is dsl/world.lark (Lark, LALR, with an indenter for the
-property blocks). Raw parser failures become E1xx diagnostics worded for people: what was expected,
-what was found, where.
+property blocks). A file that parses is read by quick_parse, the same grammar without Lark's cost; Lark
+reads the rest, and its failures become E1xx diagnostics worded for people: what was expected, what
+was found, where.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import lark
 from lark.indenter import DedentError, Indenter
 
 from . import syntax
+from .quick_parse import quick_parse
 from ..diagnostics import Sink, Source, Span
 
 GRAMMAR = Path(__file__).resolve().parents[2] / "dsl" / "world.lark"
@@ -112,8 +114,22 @@ def parse_source(source: Source, sink: Sink) -> syntax.File | None:
     """Parse one source; on failure add E1xx diagnostics to `sink` and return None."""
     if not _prechecks(source, sink):
         return None
+    text = source.text + "\n"
+    declarations = quick_parse(text)
+    if declarations is None:
+        declarations = _parse_with_lark(text, source, sink)
+        if declarations is None:
+            return None
+    if not declarations:
+        sink.error("E106", "the file declares nothing: a .world file starts with 'world NAME'", Span(1, 1))
+        return None
+    return syntax.File(declarations, _attachments(source, declarations))
+
+
+def _parse_with_lark(text: str, source: Source, sink: Sink) -> tuple[syntax.Declaration, ...] | None:
+    """The reference parse, which words every syntax error (added to `sink`, and None returned)."""
     try:
-        tree = _parser().parse(source.text + "\n")
+        tree = _parser().parse(text)
     except DedentError as error:
         line = _line_of_dedent(source, error)
         sink.error("E104", "this line's indentation matches no enclosing block", Span(line, 1, _indent_width(source, line) or 1))
@@ -128,11 +144,7 @@ def parse_source(source: Source, sink: Sink) -> syntax.File | None:
         last = source.text.rstrip("\n").count("\n") + 1
         sink.error("E103", f"the file ends early: expected {_expected(error.expected)}", Span(last, 1))
         return None
-    if not tree.children:
-        sink.error("E106", "the file declares nothing: a .world file starts with 'world NAME'", Span(1, 1))
-        return None
-    declarations = tuple(_declaration(child) for child in tree.children)
-    return syntax.File(declarations, _attachments(source, declarations))
+    return tuple(_declaration(child) for child in tree.children)
 
 
 def _attachments(source: Source, declarations) -> dict[str, bytes | str]:

@@ -14,20 +14,20 @@ from ..diagnostics import Span
 DECLARATION_KEYWORDS = ("world", "frame", "wind", "aero", "surface", "query")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Word:
     text: str
     span: Span
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Number:
     value: float
     text: str
     span: Span
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class String:
     """A quoted string; `text` is without the quotes."""
 
@@ -35,7 +35,7 @@ class String:
     span: Span
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Element:
     """One component of a tuple: a number and its optional unit."""
 
@@ -44,7 +44,7 @@ class Element:
     span: Span
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Tuple:
     elements: tuple[Element, ...]
     span: Span
@@ -53,14 +53,14 @@ class Tuple:
 Arg = Word | Number | String | Tuple
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Property:
     name: Word
     args: tuple[Arg, ...]
     span: Span
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Declaration:
     kind: Word
     name: Word
@@ -70,7 +70,7 @@ class Declaration:
     span: Span
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class File:
     declarations: tuple[Declaration, ...]
     # Files the declarations name (wind grids), read by the parse stage: path as written -> bytes, or
