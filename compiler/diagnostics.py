@@ -15,6 +15,8 @@ import difflib
 import re
 from dataclasses import dataclass, field
 
+from .values import value
+
 
 @dataclass(frozen=True)
 class Source:
@@ -30,7 +32,7 @@ class Source:
         return ""
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Span:
     """A 1-based line and column and a length in characters (at least 1 for the caret)."""
 

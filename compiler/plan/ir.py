@@ -10,11 +10,11 @@ operations and types are words of this vocabulary (`compose_rotations`, `Mat3`),
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..values import value
 
 
 # --- types --------------------------------------------------------------------------------------------
-@dataclass(frozen=True, slots=True)
+@value
 class FrameTag:
     """The type that stands for a frame; `qualified` outside the world's namespace (run's driver)."""
 
@@ -22,12 +22,12 @@ class FrameTag:
     qualified: bool = False
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class SurfaceTag:
     name: str
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Type:
     """A runtime type by its vocabulary name (`Mat3`, `Position`, `Spanwise`), with its arguments:
     frame tags, other types, or a whole number (a size)."""
@@ -43,7 +43,7 @@ def T(name: str, *args) -> Type:
 MAT3, VEC3, TWIST = T("Mat3"), T("Vec3"), T("Twist")
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Param:
     """A parameter of a generated function: `form` is 'value', 'ref' (a reference the function writes),
     'const_ref' or 'const_pointer' / 'pointer' (an array)."""
@@ -53,7 +53,7 @@ class Param:
     form: str = "const_ref"
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Variable:
     """A declared variable: a member of a per-frame input struct or of the View, or one of run's driver."""
 
@@ -63,46 +63,46 @@ class Variable:
 
 
 # --- expressions --------------------------------------------------------------------------------------
-@dataclass(frozen=True, slots=True)
+@value
 class Member:
     """A member of the generated object (View, World): its name."""
 
     name: str
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Local:
     """A local variable or a parameter of the function being planned."""
 
     name: str
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Input:
     """A field of the step's Inputs: inputs.GROUP.FIELD[.SUBFIELD...]."""
 
     path: tuple[str, ...]
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Number:
     value: float
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Integer:
     value: int
     suffix: str = ""  # 'unsigned_long' for a seed
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Text:
     """A string literal of ASCII text (names shown in a Status)."""
 
     value: str
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Word:
     """A named constant of the runtime: a family ('wind', 'aero') and the word (`lamb_oseen`, `cosine`)."""
 
@@ -110,19 +110,19 @@ class Word:
     word: str
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Zero:
     """The zero of a type (Vec3, Twist, Wrench), or the identity when `type` is Mat3."""
 
     type: Type
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Transposed:
     of: object
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Call:
     """A runtime function by its vocabulary name, e.g. Call('compose_rotations', (a, b))."""
 
@@ -130,7 +130,7 @@ class Call:
     args: tuple = ()
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Method:
     """obj.name(args): a method of a runtime value (`at`, `rotated`, `set`, `strip`)."""
 
@@ -139,7 +139,7 @@ class Method:
     args: tuple = ()
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Field:
     """obj.name: a data member of a runtime value (`linear`, `latitude`)."""
 
@@ -147,7 +147,7 @@ class Field:
     name: str
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Element:
     """obj(row, column) of a matrix, or obj[index] of an array (`subscript`)."""
 
@@ -156,7 +156,7 @@ class Element:
     subscript: bool = False
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Invoke:
     """A function the generated code defines itself (`make_aero_A()`, `step_1_(inputs)`)."""
 
@@ -164,7 +164,7 @@ class Invoke:
     args: tuple = ()
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Make:
     """A value of `type` built from `args` (a constructor)."""
 
@@ -172,14 +172,14 @@ class Make:
     args: tuple = ()
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Braced:
     """An aggregate initializer {a, b, ...}."""
 
     items: tuple
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Binary:
     """left op right, op one of '+', '-', '*'."""
 
@@ -189,7 +189,7 @@ class Binary:
 
 
 # --- statements ---------------------------------------------------------------------------------------
-@dataclass(frozen=True, slots=True)
+@value
 class Store:
     """`call` with `target` as its last argument: the runtime's in-place form of a function whose
     result generated code keeps in a member (see plan._stored)."""
@@ -199,7 +199,7 @@ class Store:
     comment: str = ""
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Assign:
     """target = value, or target op= value for op '+' or '-'."""
 
@@ -209,7 +209,7 @@ class Assign:
     comment: str = ""
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Declare:
     """const TYPE name = value (an array when `array`)."""
 
@@ -221,7 +221,7 @@ class Declare:
     reference: bool = False  # a const reference to `value`
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Do:
     """An expression evaluated for its effect (a call that writes through its arguments)."""
 
@@ -229,12 +229,12 @@ class Do:
     comment: str = ""
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Return:
     value: object = None
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Loop:
     """for i in [0, count): body."""
 
@@ -242,7 +242,7 @@ class Loop:
     body: tuple
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class UnlessOk:
     """The statements run when `status` holds an error."""
 
@@ -250,16 +250,15 @@ class UnlessOk:
     body: tuple
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Comment:
     text: str
 
 
 def lines(statement) -> int:
     """The lines a statement takes when printed: what splits long bodies (plan.BODY_LIMIT)."""
-    if isinstance(statement, Loop):
-        return 2 + sum(lines(s) for s in statement.body)
-    if isinstance(statement, UnlessOk):
+    kind = type(statement)
+    if kind is Loop or kind is UnlessOk:
         return 2 + sum(lines(s) for s in statement.body)
     return 1
 

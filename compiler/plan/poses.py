@@ -21,6 +21,8 @@ class _Part:
     on one (its transpose). A planned part is computed only if something reads `expr`: the first read
     adds its member and statement (after those of the parts it reads, which it reads first)."""
 
+    __slots__ = ("frames", "constant", "_expr", "_make", "_inputs")
+
     def __init__(self, frames: tuple[str, str], constant: bool, expr=None, make: Callable[[], object] | None = None,
                  inputs: tuple[_Part, ...] = ()) -> None:
         self.frames = frames  # (reference, frame): R_reference_frame or p_reference_frame, the name of a member of it
@@ -31,16 +33,18 @@ class _Part:
 
     @property
     def expr(self):
-        if self._expr is None:
-            # Make the unread inputs first, depth first and in order, with a stack of our own: a chain of
-            # parts is as long as the pose tree is deep (10,000 frames), far beyond Python's recursion limit.
-            stack = [self]
-            while stack:
-                part = stack[-1]
-                unread = next((p for p in part._inputs if p._expr is None), None)
-                if unread is not None:
+        if self._expr is not None:
+            return self._expr
+        # Make the unread inputs first, depth first and in order, with a stack of our own: a chain of
+        # parts is as long as the pose tree is deep (10,000 frames), far beyond Python's recursion limit.
+        stack = [self]
+        while stack:
+            part = stack[-1]
+            for unread in part._inputs:
+                if unread._expr is None:
                     stack.append(unread)
-                    continue
+                    break
+            else:
                 stack.pop()
                 assert part._make is not None
                 part._expr = part._make()
@@ -48,7 +52,7 @@ class _Part:
         return self._expr
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class _Pose:
     """A pose by its parts: R None is the identity (the reference's axes), p None zero (its origin)."""
 
@@ -129,33 +133,32 @@ class PosePlanning:
         it belongs to, so that adding a frame or a query to a world only adds lines to its code: the
         order of the others does not depend on which query first needed them (a priority topological
         sort keeps the relative order of the old members when new ones that they do not read are added)."""
-        index = {m.name: k for k, m in enumerate(members)}
+        # In the keys' order first (a stable sort), so that a member's place is also its priority.
+        keys = [self.keys[m.name] for m in members]
+        by_key = sorted(range(len(members)), key=keys.__getitem__)
+        members, statements = [members[k] for k in by_key], [statements[k] for k in by_key]
+        place = {m.name: k for k, m in enumerate(members)}.get
         readers: list[list[int]] = [[] for _ in members]
         waiting = [0] * len(members)
         for k, statement in enumerate(statements):
-            own = members[k].name
-            known = self.reads.get(own)  # a part's inputs, else what its statement names
-            names = known if known is not None else (n.name for n in walk(statement) if isinstance(n, Member))
-            reads = {name for name in names if name in index and name != own}
+            names = self.reads.get(members[k].name)  # a part's inputs, else what its statement names
+            if names is None:
+                names = [n.name for n in walk(statement) if isinstance(n, Member)]
+            reads = {place(name) for name in names}
+            reads.discard(None)
+            reads.discard(k)
             waiting[k] = len(reads)
-            for name in reads:
-                readers[index[name]].append(k)
-        # Each member's place among the keys, once: the heap then compares numbers, not tuples.
-        keys = [self.keys[m.name] for m in members]
-        rank = [0] * len(members)
-        for place, k in enumerate(sorted(range(len(members)), key=keys.__getitem__)):
-            rank[k] = place
-        ready = [rank[k] for k in range(len(members)) if not waiting[k]]
-        heapq.heapify(ready)
-        by_rank = sorted(range(len(members)), key=rank.__getitem__)
+            for read in reads:
+                readers[read].append(k)
+        ready = [k for k in range(len(members)) if not waiting[k]]  # increasing: a heap already
         order = []
         while ready:
-            k = by_rank[heapq.heappop(ready)]
+            k = heapq.heappop(ready)
             order.append(k)
             for reader in readers[k]:
                 waiting[reader] -= 1
                 if not waiting[reader]:
-                    heapq.heappush(ready, rank[reader])
+                    heapq.heappush(ready, reader)
         assert len(order) == len(members), "a cycle among the members of a section"
         return [members[k] for k in order], [statements[k] for k in order]
 
@@ -231,12 +234,14 @@ class PosePlanning:
         """A part computed from `inputs` by `statement(member)`: at construction when they are all constant,
         else each step among the `per_step` updates ('composite' or 'query'). The same `operation` on the
         same inputs, reached by another path, gives the same part."""
-        key = (operation, *inputs)
-        if operation and key in self.operations:
-            return self.operations[key]
+        if operation:
+            key = (operation, *inputs)
+            if key in self.operations:
+                return self.operations[key]
         constant = True
-        for part in inputs:
+        for part in inputs:  # (a loop: a comprehension is a call, and this runs 100,000 times)
             constant = constant and part.constant
+        rotation = type_.name == MAT3.name
 
         def make() -> str:  # after the inputs' members and statements (see _Part.expr)
             if constant:
@@ -246,12 +251,14 @@ class PosePlanning:
             else:
                 members, updates, comment_end = self.query_members, self.query_updates, ""
             place = self.positions.get
-            key = (0, place(frames[1], -1), place(frames[0], -1), "R" if type_ == MAT3 else "p", operation,
-                   tuple([(place(i.frames[1], -1), place(i.frames[0], -1)) for i in inputs]))
-            name = self._member(members, type_, naming.pose_part(type_ == MAT3, *frames),
-                                comment + comment_end, key)
+            places, reads = [], []
+            for part in inputs:  # made before this part
+                places.append((place(part.frames[1], -1), place(part.frames[0], -1)))
+                reads.append(_member_name(part._expr))
+            order = (0, place(frames[1], -1), place(frames[0], -1), "R" if rotation else "p", operation, tuple(places))
+            name = self._member(members, type_, naming.pose_part(rotation, *frames), comment + comment_end, order)
             updates.append(statement(name))
-            self.reads[name.name] = [_member_name(part.expr) for part in inputs]
+            self.reads[name.name] = reads
             return name
 
         part = _Part(frames, constant, make=make, inputs=tuple(inputs))

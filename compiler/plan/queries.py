@@ -5,6 +5,7 @@ their run-time argument checks and run's columns.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 from .. import naming
 from ..kinds import coordinates, orientations, queries
@@ -325,18 +326,26 @@ _ZERO_OF = {"twist": Make(TWIST), "wrench": Make(T("Wrench"))}
 def _read_columns(query: str, result, kind, prefix: str, meaning: str = "") -> tuple[Column, ...]:
     """The columns of a result in the representation `kind` (a coordinate or orientation kind): each read
     of its reader, applied to the result, to a method of it, or to a runtime function of it."""
+    return tuple(Column(query + suffix, unit, description, read)
+                 for suffix, unit, description, read in _reads(result, kind, prefix, meaning))
+
+
+@functools.lru_cache(maxsize=256)
+def _reads(result, kind, prefix: str, meaning: str) -> tuple[tuple, ...]:
+    """(column suffix, unit, description, read) of `_read_columns`, the same for every query of a kind
+    (10,000 queries read their result `r` in a few representations)."""
     reader = kind.reader
     base = Method(result, reader.method) if reader.method else Call(f"{kind.name}.reader", (result,)) if reader.function else result
-    columns = []
+    reads = []
     for r in reader.reads:
         if r.index is not None:
             read = Element(base, tuple(Integer(k) for k in r.index))
         else:
             read = Method(base, r.accessor) if r.call else Field(base, r.accessor)
         # A quantity of one value is its query's column (r.column ''), the others NAME.COMPONENT.
-        column = f"{query}{prefix}.{r.column}" if r.column else f"{query}{prefix}"
-        columns.append(Column(column, SI_UNIT[r.unit], f"{r.column} ({kind.name})" if r.column else meaning, read))
-    return tuple(columns)
+        suffix = f"{prefix}.{r.column}" if r.column else prefix
+        reads.append((suffix, SI_UNIT[r.unit], f"{r.column} ({kind.name})" if r.column else meaning, read))
+    return tuple(reads)
 
 
 def _position_columns(query: str, result, representation: str, prefix: str) -> tuple[Column, ...]:

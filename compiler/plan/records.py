@@ -4,11 +4,11 @@ and the small helpers that build them: bodies split for g++, stored results, the
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from .. import naming
 from ..kinds import domains
+from ..values import value
 from .ir import (MAT3, VEC3, Call, Do, FrameTag, Invoke, Local, Member, Number, Param, Store, Text, Type, Variable, Zero,
                  lines as statement_lines, reads_inputs)
 
@@ -30,7 +30,7 @@ BODY_LIMIT = 250
 BLOCK_MEMBERS = 1000
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class FramePlan:
     name: str
     tag: FrameTag
@@ -42,13 +42,13 @@ class FramePlan:
     wgs84: bool  # an Earth-centred, Earth-fixed frame of WGS-84 (worldc::IsWgs84Frame is defined for it)
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class InputGroup:
     frame: str
     fields: tuple[Variable, ...]
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Column:
     """One scalar of run's CSV and describe's listing; `read` is where the driver reads or writes it."""
 
@@ -59,7 +59,7 @@ class Column:
     check: Call | None = None  # query arguments: the call that validates the value (inputs: Plan.checks)
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class MemberBlock:
     """A base class of the View that holds BLOCK_MEMBERS members of a large section (the View's functions
     name them as its own)."""
@@ -68,7 +68,7 @@ class MemberBlock:
     members: tuple[Variable, ...]
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Section:
     """A titled group of the View's members, declared in the View itself unless held by blocks."""
 
@@ -98,19 +98,19 @@ def _literal_position(kind: str, values) -> tuple[str, Call]:
     return f"{kind}.to_cartesian", Call(f"{kind}.maker", tuple(Number(v) for v in values))
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Check:
     call: Call
     setup: tuple = ()  # statements before the call (its local arrays)
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class EdgeUpdate:
     frame: str
     statements: tuple
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class BodyPart:
     """A private member function that holds one consecutive part of a long function body."""
 
@@ -119,7 +119,7 @@ class BodyPart:
     reads_inputs: bool
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Body:
     """The statements of one generated function (View::View, View::step, World::synchronize's checks),
     comments included: all of them, or, when split, the calls of its `parts`."""
@@ -134,13 +134,14 @@ def _body(groups: list[list], name: str, args: tuple, limit: int = BODY_LIMIT, r
     `reads[k]` says whether group k reads the step's inputs (None: look), so that a part that reads none
     marks its argument unused without a walk over every statement of a large world."""
     statements = [s for group in groups for s in group]
-    if sum(statement_lines(s) for s in statements) <= limit:
+    sizes = [sum([statement_lines(s) for s in group]) for group in groups]
+    if sum(sizes) <= limit:
         return Body(tuple(statements))
     chunks: list[list] = [[]]
     chunk_reads = [False]
     size = 0
     for k, group in enumerate(groups):
-        group_size = sum(statement_lines(s) for s in group)
+        group_size = sizes[k]
         if chunks[-1] and size + group_size > limit:
             chunks.append([])
             chunk_reads.append(False)
@@ -153,7 +154,7 @@ def _body(groups: list[list], name: str, args: tuple, limit: int = BODY_LIMIT, r
     return Body(tuple(Do(Invoke(part.name, args)) for part in parts), parts)
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class QueryPlan:
     name: str
     description: str  # the query in words, for the comment
@@ -176,7 +177,7 @@ class QueryPlan:
         return tuple(c.check for c in self.argument_columns if c.check)
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Plan:
     world: str
     namespace: str

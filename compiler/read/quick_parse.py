@@ -4,7 +4,7 @@ Lark is the reference: it words every syntax error, and the grammar file is the 
 But its LALR parser and indenter, written in Python, took 2.1 s of a 4 s build of the 10,000-frame
 world. This reader takes the same tokens (its terminals are read from the grammar file) and the same
 indentation rule, builds the syntax tree directly, and gives up (returns None) at the first thing the
-grammar does not expect; parse.py then runs Lark, so an error is always reported by Lark.
+grammar does not expect; parse.py then runs Lark (lark_parse.py), so an error is always reported by Lark.
 tests/compiler/test_quick_parse.py checks that the two give the same tree, or both refuse.
 """
 
@@ -16,25 +16,26 @@ from pathlib import Path
 from . import syntax
 from ..diagnostics import Span
 
-_TAB_LENGTH = 8  # as parse._WorldIndenter.tab_len
+_TAB_LENGTH = 8  # as lark_parse._WorldIndenter.tab_len
 
 
 def _terminal(grammar: str, name: str) -> str:
+    """A terminal's pattern in dsl/world.lark, its groups made non-capturing (findall returns only ours)."""
     found = re.search(rf"^{name}: /(.*)/$", grammar, re.MULTILINE)
     assert found, f"dsl/world.lark defines no terminal {name}"
-    return found.group(1).replace("\\/", "/")
+    return re.sub(r"(?<!\\)\((?!\?)", "(?:", found.group(1).replace("\\/", "/"))
 
 
 def _token_pattern(grammar: str) -> re.Pattern:
-    """One alternative per terminal; none of them can start where another does, so the first to match
-    is the one Lark's lexer would take."""
+    """The spaces before a token (%ignore), then one group per terminal; none of them can start where
+    another does, so the first to match is the one Lark's lexer would take."""
     return re.compile(
-        r"(?P<nl>(?:\r?\n[\t ]*|#[^\n]*)+)"  # _NL: newlines and comments, ending with the next line's indent
-        r"|[\t ]+"  # %ignore
-        rf"|(?P<word>{_terminal(grammar, 'WORD')})"
-        rf"|(?P<number>{_terminal(grammar, 'SIGNED_NUMBER')})"
-        rf"|(?P<string>{_terminal(grammar, 'STRING')})"
-        r"|(?P<punct>[(),:=])"
+        r"([\t ]*)(?:"
+        r"((?:\r?\n[\t ]*|#[^\n]*)+)"  # _NL: newlines and comments, ending with the next line's indent
+        rf"|({_terminal(grammar, 'WORD')})"
+        rf"|({_terminal(grammar, 'SIGNED_NUMBER')})"
+        rf"|({_terminal(grammar, 'STRING')})"
+        r"|([(),:=]))"
     )
 
 
@@ -47,22 +48,20 @@ def _tokens(text: str) -> list[tuple] | None:
     tokens: list[tuple] = []
     append = tokens.append
     line, line_start, position, depth, levels = 1, 0, 0, 0, [0]
-    for match in _PATTERN.finditer(text):
-        start = match.start()
-        if start != position:
-            return None  # a character no terminal matches
-        position = match.end()
-        kind = match.lastgroup
-        if kind is None:
-            continue
-        value = match.group()
-        if kind == "nl":
-            newlines = value.count("\n")
-            if newlines == 0:
+    # findall skips what matches nothing: then the lengths do not add up to the text's (checked last).
+    for spaces, newline, word, number, string, punct in _PATTERN.findall(text):
+        start = position + len(spaces)
+        if word:
+            append(("word", word, line, start - line_start + 1))
+            position = start + len(word)
+        elif newline:
+            position = start + len(newline)
+            last = newline.rfind("\n")
+            if last < 0:
                 return None
             if depth == 0:
-                append(("nl", value, line, start - line_start + 1))
-                indent_text = value[value.rfind("\n") + 1:]
+                append(("nl", newline, line, start - line_start + 1))
+                indent_text = newline[last + 1:]
                 indent = indent_text.count(" ") + indent_text.count("\t") * _TAB_LENGTH
                 if indent > levels[-1]:
                     levels.append(indent)
@@ -73,18 +72,21 @@ def _tokens(text: str) -> list[tuple] | None:
                         append(("dedent", indent_text, line, 0))
                     if indent != levels[-1]:
                         return None
-            line += newlines
-            line_start = start + value.rfind("\n") + 1
-            continue
-        if kind == "punct":
-            kind = value
-            if value == "(":
+            line += newline.count("\n")
+            line_start = start + last + 1
+        elif number or string:
+            kind, value = ("number", number) if number else ("string", string)
+            append((kind, value, line, start - line_start + 1))
+            position = start + len(value)
+        else:
+            if punct == "(":
                 depth += 1
-            elif value == ")":
+            elif punct == ")":
                 if depth == 0:
                     return None
                 depth -= 1
-        append((kind, value, line, start - line_start + 1))
+            append((punct, punct, line, start - line_start + 1))
+            position = start + 1
     if position != len(text):
         return None
     tokens.extend(("dedent", "", line, 0) for _ in levels[1:])

@@ -6,28 +6,29 @@ dsl/world.lark: declarations with a kind, a name, a parent or a definition, and 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from ..diagnostics import Span
+from ..values import value
 
 # The words that start a declaration (checked by `resolve`; `parse` uses them to spot an indented one).
 DECLARATION_KEYWORDS = ("world", "frame", "wind", "aero", "surface", "query")
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Word:
     text: str
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Number:
     value: float
     text: str
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class String:
     """A quoted string; `text` is without the quotes."""
 
@@ -35,7 +36,7 @@ class String:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Element:
     """One component of a tuple: a number and its optional unit."""
 
@@ -44,7 +45,7 @@ class Element:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Tuple:
     elements: tuple[Element, ...]
     span: Span
@@ -53,14 +54,14 @@ class Tuple:
 Arg = Word | Number | String | Tuple
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Property:
     name: Word
     args: tuple[Arg, ...]
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class Declaration:
     kind: Word
     name: Word
@@ -70,7 +71,7 @@ class Declaration:
     span: Span
 
 
-@dataclass(frozen=True, slots=True)
+@value
 class File:
     declarations: tuple[Declaration, ...]
     # Files the declarations name (wind grids), read by the parse stage: path as written -> bytes, or

@@ -13,7 +13,7 @@ import lark
 import pytest
 
 from conftest import ROOT
-from compiler.read import parse
+from compiler.read import lark_parse, parse
 from compiler.read.quick_parse import quick_parse
 
 sys.path.insert(0, str(ROOT / "tests" / "fuzz"))
@@ -26,10 +26,10 @@ import valid  # noqa: E402
 def _lark(text: str):
     """Lark's declarations, or None where it refuses the text."""
     try:
-        tree = parse._parser().parse(text)
+        tree = lark_parse._parser().parse(text)
     except lark.exceptions.LarkError:
         return None
-    return tuple(parse._declaration(child) for child in tree.children)
+    return tuple(lark_parse._declaration(child) for child in tree.children)
 
 
 def _text(data: bytes) -> str:
