@@ -33,6 +33,7 @@ LABEL = {
     "tf2": "tf2::BufferCore",
 }
 PROFILE_STEPS = 10000  # bench/run.sh: --profile=IMPL:10000
+STEP_BEFORE_TYPED_PLAN = 2376  # instructions per step of the generated refueling step on c142a5f's run (#12)
 SUPERLINEAR = 1.15  # a growth exponent above this is flagged
 sys.path.insert(0, str(ROOT))
 from compiler.plan.records import BODY_LIMIT, BLOCK_MEMBERS  # noqa: E402  (how the generated code is split)
@@ -286,6 +287,18 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
         ["no heap allocation per step", f"{context.get('allocations_per_step/generated', '?')} per step",
          verdict(context.get("allocations_per_step/generated") == "0")],
     ]
+    if instructions.get("generated"):
+        per_step = instructions["generated"] / PROFILE_STEPS
+        rows.append([f"generated step within 2% of the {STEP_BEFORE_TYPED_PLAN:,} instructions before the typed plan (#12)",
+                     f"{per_step:,.0f} ({per_step / STEP_BEFORE_TYPED_PLAN - 1:+.1%})",
+                     verdict(per_step <= 1.02 * STEP_BEFORE_TYPED_PLAN)])
+    against_path = results / "against.json"
+    if against_path.exists():
+        a = json.loads(against_path.read_text())
+        rows.append([f"10,000 frames: worldc build no slower than {a['before']} (before the typed plan, #12)",
+                     f"{a['after_cpu_s']:.2f} s CPU against {a['before_cpu_s']:.2f} s ({a['after_cpu_s'] / a['before_cpu_s'] - 1:+.1%}; "
+                     f"medians of {a['runs']} alternated runs); {a['after_peak_mib']:.0f} against {a['before_peak_mib']:.0f} MiB",
+                     verdict(a["after_cpu_s"] <= a["before_cpu_s"])])
     if scale:
         big = [r for r in scale["rows"] if r["frames"] == 10000]
         if big:
@@ -642,8 +655,8 @@ def scale_section(scale: dict, docs: Path) -> str:
         out.append(f"![{p}]({p})")
         out.append("")
     if all(r.get("stages_gc_on") for r in rows):
-        out.append("Compiler stages in process (CPU seconds, after a warm-up that builds the Lark parser and loads the "
-                   "templates), as worldc runs them (Python's cyclic garbage collector off: `compiler/cli/commands.py`) and, "
+        out.append("Compiler stages in process (CPU seconds, after a warm-up on a small world that loads the templates), "
+                   "as worldc runs them (Python's cyclic garbage collector off: `compiler/cli/commands.py`) and, "
                    "for comparison, with the collector on:")
         out.append("")
         stages = ["parse", "resolve", "check", "plan", "emit", "total"]  # parse: read and parse
@@ -684,12 +697,12 @@ def findings(runs: dict, instructions: dict, scale: dict | None, lto: dict, wind
             rest = w["cpu_s"] - off.get("total", 0)
             out.append(f"{n}. **worldc build of {big['frames']:,} frames: {w['cpu_s']:.1f} s CPU, {w['peak_mib']:.0f} MiB.** "
                        f"In process (collector off, as `compiler/cli/commands.py` runs it): parse {off.get('parse', 0):.2f} s "
-                       f"(`compiler/read/parse.py`: Lark's LALR parser and indenter in pure Python, about linear), resolve "
-                       f"{off.get('resolve', 0):.2f} s, plan {off.get('plan', 0):.2f} s, emit {off.get('emit', 0):.2f} s; "
-                       f"the other {rest:.1f} s of the process are start-up (imports, the Lark grammar, the templates), "
-                       "writing the files and freeing the objects at exit. The plan's lazy parts and memo tables take "
-                       "about twice the time of the former plan, which composed whole transforms (measured by hand: "
-                       "1.1 s against 0.6 s here); the parse remains the largest stage.")
+                       f"(`compiler/read/quick_parse.py`: the grammar read directly; Lark reads only a file with a syntax "
+                       f"error), resolve {off.get('resolve', 0):.2f} s, plan {off.get('plan', 0):.2f} s, emit "
+                       f"{off.get('emit', 0):.2f} s; the other {rest:.1f} s of the process are start-up (imports, the "
+                       "templates), writing the files and freeing the objects at exit. The plan is the largest stage: "
+                       "the lazy pose parts, their memo tables and the source-order sort (`compiler/plan/poses.py`); "
+                       "then emit's spelling and wrapping at 100 columns (`compiler/emit/`).")
             n += 1
         cells = []
         for r in rows:

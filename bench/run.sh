@@ -10,7 +10,8 @@
 # 3. runs them: agreement and allocation checks, then 5 interleaved repetitions, JSON results in
 #    build/bench/results/;
 # 4. counts the instructions of 10,000 steps of each implementation with callgrind;
-# 5. runs bench/scale.py (synthetic worlds of 10 to 10,000 frames) into build/bench/scale/;
+# 5. runs bench/scale.py (synthetic worlds of 10 to 10,000 frames) into build/bench/scale/, and
+#    bench/against.py (worldc build of 10,000 frames against c142a5f's worldc);
 # 6. bench/report.py writes docs/performance.md and the plots.
 set -eu
 cd "$(dirname "$0")/.."
@@ -64,6 +65,14 @@ callgrind_annotate "$results/callgrind.generated.out" > "$results/callgrind.gene
 
 echo "== scale (synthetic worlds)"
 /usr/bin/python3 bench/scale.py 10 100 1000 10000 -o "$build/scale" --compile-timeout "$timeout"
+
+echo "== worldc build of 10,000 frames against c142a5f (before the typed plan)"
+if git rev-parse -q --verify c142a5f^{commit} >/dev/null; then
+  /usr/bin/python3 bench/against.py c142a5f -o "$results/against.json" >/dev/null
+else
+  echo "  skipped: this clone has no commit c142a5f"
+  rm -f "$results/against.json"
+fi
 
 end=$(date +%s)
 /usr/bin/python3 - "$results/machine.json" "$load_before" "$start" "$end" <<'EOF'

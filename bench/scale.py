@@ -120,7 +120,7 @@ def compile_world(path, times):
         stage.run(build)
         times[stage.name.split()[-1]] = clock() - begin
 
-compile_world(sys.argv[3], {})  # warm up: builds the Lark parser and the templates (constant costs)
+compile_world(sys.argv[3], {})  # warm up: imports and the templates (constant costs)
 if sys.argv[4] == "off":
     gc.disable()
 times = {}
