@@ -243,6 +243,29 @@ TEST(Realign, AlignedWakeFollowsTheMeanAirVelocity) {
   EXPECT_EQ(aligned.trailing_direction(), Vec3(-1.0, 0.0, 0.0));
 }
 
+// What `wake fixed` costs at a finite angle of attack (dsl/AERODYNAMICS.md §12.1): its trailing legs go
+// along -x, the aligned wake's along the free stream, tilted by alpha from -x. The lifts differ by a
+// relative amount of order alpha^2 (the tilt's cosine), small beside the lifting line's own
+// approximations: less than 0.5 % at 5 deg, and four times as much at twice the angle.
+TEST(Realign, FixedWakeChangesTheLiftByOrderAlphaSquared) {
+  const Wing wing = rectangular_wing(kSpan, 8.0);
+  const SurfaceSpec spec = wing.spec(default_stations, 2.0 * kPi);
+  const double degrees[] = {2.5, 5.0, 10.0};
+  double change[3];
+  for (int k = 0; k < 3; ++k) {
+    const double alpha = degrees[k] * kDeg;
+    LiftingLine fixed(&spec, 1, fixed_wake), aligned(&spec, 1, aligned_wake);
+    const std::vector<Vec3> calm(fixed.size(), Vec3::Zero());
+    fixed.step(calm.data(), forward(alpha), kDensity);
+    aligned.step(calm.data(), forward(alpha), kDensity);
+    change[k] = lift_of(fixed.full().wrench, alpha) / lift_of(aligned.full().wrench, alpha) - 1.0;
+    std::printf("  AR 8, %4.1f deg: CL(fixed) / CL(aligned) - 1 = %+.3f %%\n", degrees[k], 100.0 * change[k]);
+  }
+  EXPECT_LT(std::fabs(change[1]), 0.005);
+  EXPECT_NEAR(change[1] / change[0], 4.0, 0.4);  // alpha^2: doubling the angle quadruples the change
+  EXPECT_NEAR(change[2] / change[1], 4.0, 0.4);
+}
+
 // Wing (AR 6, b = 10 m) and a horizontal tail 5 m behind and 0.6 m above, one line.  The wing's
 // downwash lowers the tail's angle of attack; the tail's lift behind O_A pitches the nose down
 // (M_y < 0 about +y, x forward, z down); the wing's quarter-chord line through O_A has no moment.

@@ -136,6 +136,23 @@ query y = pose of B1 relative_to A1 in A1
     assert rotations == ["worldc::relative_rotation(R_RootFrame_A_, R_RootFrame_B_, R_A_B_)"]
 
 
+def test_two_forms_of_one_orientation_read_the_same_member(tmp_path):
+    """dsl/REFERENCE.md §5: a second query of the same pair of frames `as` another form adds no member."""
+    world = """world w
+frame T : RootFrame
+    orientation euler321 input
+frame D : T
+    orientation quaternion_wxyz input
+query q = orientation of D relative_to RootFrame
+"""
+    one = _plan(tmp_path, world)
+    two = _plan(tmp_path, world + "query m = orientation of D relative_to RootFrame as matrix\n")
+    q, m = two.queries
+    assert body(q) == body(one.queries[0]) and body(m) == body(q)
+    assert [v.name for v in two.query_members] == [v.name for v in one.query_members]
+    assert len(two.query_updates) == len(one.query_updates) and len(two.composite_updates) == len(one.composite_updates)
+
+
 def test_path_goes_through_the_lowest_common_ancestor(tmp_path):
     plan = _plan(tmp_path, """world w
 frame Top : RootFrame
