@@ -27,6 +27,8 @@ def check(world: model.Model, sink: Sink) -> None:
     chains = not broken
     for frame in world.frames:
         _frame(world, frame, sink)
+        if frame.velocity is not None and frame.velocity.kind == "from":
+            _velocity_from(world, frame, frame.velocity, sink)
     for query in world.queries:
         _query(world, query, sink)
         kind = queries.KINDS[query.kind]
@@ -150,6 +152,50 @@ def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
         if abs(norm - 1.0) > CONSTANT_QUATERNION_TOLERANCE:
             sink.error("E310", f"the quaternion of '{frame.name}' has norm {norm:.6g}; a rotation needs norm 1 (within {CONSTANT_QUATERNION_TOLERANCE:g}, then it is normalized)",
                        orientation.span)
+
+
+def _velocity_from(world: model.Model, frame: model.Frame, motion: model.Motion, sink: Sink) -> None:
+    """`velocity from S`: V(O_frame / P) is V(O_S / P) when the two origins are one point and the twist
+    parent P is the same; S must declare that velocity itself (input or constant), not take it."""
+    source = world.frame(motion.source)
+    whose = f"'velocity from {motion.source}' of '{frame.name}'"
+    if source is None or source.name == frame.name:
+        what = "names the frame itself" if source is not None else "names RootFrame, which has no velocity"
+        sink.error("E316", f"{whose} {what}: name the frame whose origin is this frame's and whose velocity is declared",
+                   motion.source_span)
+        return
+    if _origin_owner(world, frame.name) != _origin_owner(world, source.name):
+        sink.error("E316", f"{whose} needs the two frames to have one origin: one hung from the other, or both from one frame, "
+                   "through edges without a position or with 'position cartesian (0, 0, 0)'", motion.source_span,
+                   Note(f"'{source.name}' is declared here", source.span))
+    elif source.twist_parent != frame.twist_parent:
+        sink.error("E316", f"{whose} needs the two frames to have one twist parent: the velocity of '{source.name}' is relative "
+                   f"to '{source.twist_parent}', that of '{frame.name}' to '{frame.twist_parent}'", motion.source_span,
+                   Note(f"'{source.name}' is declared here", source.span))
+    elif source.velocity is not None and source.velocity.kind == "from":
+        sink.error("E316", f"{whose} names a frame that takes its own velocity from '{source.velocity.source}': take it from "
+                   f"'{source.velocity.source}' directly", motion.source_span, Note(f"'{source.name}' is declared here", source.span))
+    elif source.velocity is None or source.velocity.kind not in ("input", "constant"):
+        given = "no velocity" if source.velocity is None else f"'velocity {source.velocity.kind}'"
+        sink.error("E316", f"{whose} takes a declared velocity, and '{source.name}' has {given}: declare "
+                   f"'velocity input in FRAME' or a constant in '{source.name}'" + (", or write 'velocity zero' here"
+                                                                                    if given == "'velocity zero'" else ""),
+                   motion.source_span, Note(f"'{source.name}' is declared here", source.span))
+
+
+def _origin_owner(world: model.Model, name: str) -> str:
+    """The highest frame whose origin is the origin of `name`, up edges that do not move the origin (no
+    position, or a constant Cartesian zero). Stops on a pose cycle (E301 reports it)."""
+    seen = set()
+    frame = world.frame(name)
+    while frame is not None and name not in seen:
+        position = frame.position
+        if position is not None and not (position.kind == "cartesian" and position.values is not None and not any(position.values)):
+            break
+        seen.add(name)
+        name = frame.pose_parent
+        frame = world.frame(name)
+    return name
 
 
 def _query(world: model.Model, query: model.Query, sink: Sink) -> None:

@@ -28,6 +28,8 @@ class TwistPlanning:
         motion = frame.motion(which)
         if motion is None or motion.kind == "zero":
             return None
+        if motion.kind == "from":  # the same point, relative to the same twist parent (check, E316)
+            return self._motion_vector(self.frames[motion.source], which, top)
         if motion.kind == "transport_rate":
             velocity = self._motion_vector_in(frame, "velocity", frame.name)
             if frame.position_is_input:
@@ -38,8 +40,10 @@ class TwistPlanning:
         return _rotated(self._rotation(top, motion.in_frame), self._motion_vector_in(frame, which, motion.in_frame))
 
     def _motion_vector_in(self, frame: model.Frame, which: str, axes: str):
-        """A declared (input or constant) motion vector in `axes`."""
+        """A declared (input or constant, or taken `from` a frame that declares one) motion vector in `axes`."""
         motion = frame.motion(which)
+        if motion.kind == "from":
+            return self._motion_vector_in(self.frames[motion.source], which, axes)
         if motion.kind == "input":
             value = Call("to_vec3", (Input((frame.name, which)),))
         else:

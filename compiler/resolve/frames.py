@@ -84,15 +84,30 @@ def frame(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Fr
 
 
 def _motion(ctx: Context, prop: syntax.Property, frame: str) -> model.Motion | None:
-    """`input in FRAME`, `(x, y, z) UNIT in FRAME`, `zero`, or (angular velocity) `transport_rate`."""
+    """`input in FRAME`, `(x, y, z) UNIT in FRAME`, `zero`, (velocity) `from FRAME`, or (angular
+    velocity) `transport_rate`."""
     key = prop.name.text
-    words = ["input in FRAME", "zero", "(x, y, z) UNIT in FRAME"] + (["transport_rate"] if key == "angular_velocity" else [])
+    words = ["input in FRAME", "zero", "(x, y, z) UNIT in FRAME"] + (["transport_rate"] if key == "angular_velocity" else ["from FRAME"])
     usage = f"'{key}' is followed by " + ", ".join(f"'{w}'" for w in words)
     args = prop.args
     if not args:
         ctx.sink.error("E311", usage, prop.name.span)
         return None
     first = args[0]
+    if isinstance(first, syntax.Word) and first.text == "from" and key == "angular_velocity":
+        ctx.sink.error("E311", "'angular_velocity' has no 'from FRAME': frames with one origin share their velocity, not their "
+                       "angular velocity", first.span)
+        return None
+    if isinstance(first, syntax.Word) and first.text == "from" and key == "velocity":
+        # The velocity of another frame with the same origin (checked by check, E316): a carried NED
+        # frame takes its body's, instead of a second input that nothing would keep equal to the first.
+        if len(args) != 2 or not isinstance(args[1], syntax.Word):
+            ctx.sink.error("E311", "'velocity from' is followed by one frame, whose origin is this frame's: 'velocity from FRAME'",
+                           (args[2] if len(args) > 2 else first).span)
+            return None
+        if not ctx.frame_ref(args[1], f"the frame whose velocity '{frame}' takes"):
+            return None
+        return model.Motion("from", None, None, None, first.span, source=args[1].text, source_span=args[1].span)
     if isinstance(first, syntax.Word) and first.text in ("zero", "transport_rate"):
         if first.text == "transport_rate" and key != "angular_velocity":
             ctx.sink.error("E311", usage, first.span)

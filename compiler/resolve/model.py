@@ -46,11 +46,13 @@ class Orientation:
 class Motion:
     """A declared velocity or angular velocity of a frame relative to its twist parent."""
 
-    kind: str  # input | zero | constant | transport_rate
+    kind: str  # input | zero | constant | transport_rate | from
     values: tuple[float, ...] | None  # SI, for a constant
     in_frame: str | None  # the axes its components are given in (input, constant)
     in_span: Span | None
     span: Span
+    source: str | None = None  # `velocity from FRAME`: the frame whose declared velocity this is (same origin)
+    source_span: Span | None = None
 
 
 @dataclass(frozen=True)

@@ -39,9 +39,10 @@ def test_error_case(path):
 
 def test_every_error_code_has_a_case():
     """Each code the compiler can emit is reproduced by at least one file in tests/errors/."""
-    source = "".join(p.read_text() for p in (ROOT / "compiler").glob("*.py"))
+    source = "".join(p.read_text() for p in sorted((ROOT / "compiler").rglob("*.py")))  # every stage's package
     emitted = set(re.findall(r'error\(\s*"(E\d{3})"', source))
     covered = {code for path in CASES for *_, code in expected(path)}
+    assert len(emitted) > 40, sorted(emitted)  # the search sees the stages (a glob of compiler/*.py saw none)
     assert emitted - covered == set()
 
 
