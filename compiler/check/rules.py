@@ -29,6 +29,13 @@ def check(world: model.Model, sink: Sink) -> None:
         _frame(world, frame, sink)
         if frame.velocity is not None and frame.velocity.kind == "from":
             _velocity_from(world, frame, frame.velocity, sink)
+        if frame.velocity is not None and frame.velocity.kind == "wgs84_rates":
+            position, orientation = frame.position, frame.orientation
+            if (position is None or position.kind != "wgs84" or position.values is not None or orientation is None
+                    or orientation.kind != "ned" or frame.twist_parent != frame.pose_parent):
+                sink.error("E317", f"'velocity wgs84_rates' of '{frame.name}' needs 'position wgs84 input', 'orientation ned' and "
+                           "the twist parent equal to the pose parent (the ellipsoid frame): the rates are those of the "
+                           "frame's own latitude, longitude and height", frame.velocity.span)
     for query in world.queries:
         _query(world, query, sink)
         kind = queries.KINDS[query.kind]
@@ -175,7 +182,7 @@ def _velocity_from(world: model.Model, frame: model.Frame, motion: model.Motion,
     elif source.velocity is not None and source.velocity.kind == "from":
         sink.error("E316", f"{whose} names a frame that takes its own velocity from '{source.velocity.source}': take it from "
                    f"'{source.velocity.source}' directly", motion.source_span, Note(f"'{source.name}' is declared here", source.span))
-    elif source.velocity is None or source.velocity.kind not in ("input", "constant"):
+    elif source.velocity is None or source.velocity.kind not in ("input", "constant", "wgs84_rates"):
         given = "no velocity" if source.velocity is None else f"'velocity {source.velocity.kind}'"
         sink.error("E316", f"{whose} takes a declared velocity, and '{source.name}' has {given}: declare "
                    f"'velocity input in FRAME' or a constant in '{source.name}'" + (", or write 'velocity zero' here"

@@ -15,7 +15,7 @@ from ..kinds import coordinates, orientations, queries
 # Runtime functions, by vocabulary name.
 _NAMESPACE_OF_FUNCTION = {
     "worldc": ("add_vectors", "chain_twist", "check_latitude", "check_unit_quaternion", "check_within", "compose_positions",
-               "compose_rotations", "ned_frame_at", "negate_vector", "normalized", "relative_position", "relative_rotation",
+               "compose_rotations", "ned_frame_at", "ned_velocity_from_geodetic_rates", "negate_vector", "normalized", "relative_position", "relative_rotation",
                "relative_twist", "rotate", "rotate_back", "subtract_vectors", "to_vec3", "transform_point", "translate_point",
                "transport_rate_ned"),
     "worldc::wind": tuple(f for m in wind_models.MODELS.values() for f in m.functions),
@@ -33,7 +33,7 @@ for _kinds in (coordinates.KINDS, orientations.KINDS):
 
 # Runtime types, by vocabulary name ('wind' types come from the wind model's entry).
 _NAMESPACE_OF_TYPE = {
-    "worldc": ("AngularVelocity", "Mat3", "Orientation", "Point", "PointOf", "Pose", "Position", "RelativeWindAt", "Status",
+    "worldc": ("AngularVelocity", "GeodeticRates", "Mat3", "Orientation", "Point", "PointOf", "Pose", "Position", "RelativeWindAt", "Status",
                "Twist", "TwistOf", "Vec3", "Velocity", "WindAt", "Wrench", "WrenchAt"),
     "worldc::aero": ("LiftingLine", "Section", "Spanwise", "SurfaceSpec"),
     "worldc::wind": tuple(t for m in wind_models.MODELS.values() for t in m.types),

@@ -78,6 +78,14 @@ class InputPlanning:
                 updates.append(EdgeUpdate(name, tuple(statements)))
             for which, unit, what in (("velocity", "m/s", f"of O_{name}"), ("angular_velocity", "rad/s", f"of {name}")):
                 motion = frame.motion(which)
+                if motion is not None and motion.kind == "wgs84_rates":
+                    fields.append(Variable(T("GeodeticRates"), which, f"{what} relative to {frame.twist_parent}, as the rates "
+                                           "of its latitude, longitude [rad/s] and height [m/s]"))
+                    for component, rate_unit, domain in (("latitude", "rad/s", "angular_velocity"),
+                                                         ("longitude", "rad/s", "angular_velocity"), ("height", "m/s", "velocity")):
+                        scalar(f"{which}.{component}_rate", rate_unit, f"rate of the {component} {what} relative to "
+                               f"{frame.twist_parent} (wgs84)", domain)
+                    continue
                 if motion is None or motion.kind != "input":
                     continue
                 fields.append(Variable(T("cartesian"), which, f"{what} relative to {frame.twist_parent}, in {motion.in_frame} axes [{unit}]"))

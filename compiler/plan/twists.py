@@ -30,6 +30,8 @@ class TwistPlanning:
             return None
         if motion.kind == "from":  # the same point, relative to the same twist parent (check, E316)
             return self._motion_vector(self.frames[motion.source], which, top)
+        if motion.kind == "wgs84_rates":  # in the frame's own axes, north, east, down (check, E317)
+            return _rotated(self._rotation(top, frame.name), self._motion_vector_in(frame, which, frame.name))
         if motion.kind == "transport_rate":
             velocity = self._motion_vector_in(frame, "velocity", frame.name)
             if frame.position_is_input:
@@ -44,6 +46,11 @@ class TwistPlanning:
         motion = frame.motion(which)
         if motion.kind == "from":
             return self._motion_vector_in(self.frames[motion.source], which, axes)
+        if motion.kind == "wgs84_rates":
+            position = (frame.name, "position")
+            ned = Call("ned_velocity_from_geodetic_rates", (Input((*position, "latitude")), Input((*position, "height")),
+                                                            Input((frame.name, which))))
+            return _rotated(self._rotation(axes, frame.name), ned) if axes != frame.name else ned
         if motion.kind == "input":
             value = Call("to_vec3", (Input((frame.name, which)),))
         else:

@@ -87,7 +87,8 @@ def _motion(ctx: Context, prop: syntax.Property, frame: str) -> model.Motion | N
     """`input in FRAME`, `(x, y, z) UNIT in FRAME`, `zero`, (velocity) `from FRAME`, or (angular
     velocity) `transport_rate`."""
     key = prop.name.text
-    words = ["input in FRAME", "zero", "(x, y, z) UNIT in FRAME"] + (["transport_rate"] if key == "angular_velocity" else ["from FRAME"])
+    words = ["input in FRAME", "zero", "(x, y, z) UNIT in FRAME"] + (["transport_rate"] if key == "angular_velocity"
+                                                                     else ["from FRAME", "wgs84_rates input"])
     usage = f"'{key}' is followed by " + ", ".join(f"'{w}'" for w in words)
     args = prop.args
     if not args:
@@ -98,6 +99,13 @@ def _motion(ctx: Context, prop: syntax.Property, frame: str) -> model.Motion | N
         ctx.sink.error("E311", "'angular_velocity' has no 'from FRAME': frames with one origin share their velocity, not their "
                        "angular velocity", first.span)
         return None
+    if isinstance(first, syntax.Word) and first.text == "wgs84_rates" and key == "velocity":
+        # The rates of latitude, longitude and height of a `position wgs84 input` frame (check, E317).
+        if len(args) != 2 or not isinstance(args[1], syntax.Word) or args[1].text != "input":
+            ctx.sink.error("E311", "'velocity wgs84_rates' is followed by 'input': the rates of latitude, longitude and height "
+                           "are inputs, as the position is", (args[1] if len(args) > 1 else first).span)
+            return None
+        return model.Motion("wgs84_rates", None, None, None, first.span)
     if isinstance(first, syntax.Word) and first.text == "from" and key == "velocity":
         # The velocity of another frame with the same origin (checked by check, E316): a carried NED
         # frame takes its body's, instead of a second input that nothing would keep equal to the first.

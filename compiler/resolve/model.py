@@ -46,7 +46,7 @@ class Orientation:
 class Motion:
     """A declared velocity or angular velocity of a frame relative to its twist parent."""
 
-    kind: str  # input | zero | constant | transport_rate | from
+    kind: str  # input | zero | constant | transport_rate | from | wgs84_rates
     values: tuple[float, ...] | None  # SI, for a constant
     in_frame: str | None  # the axes its components are given in (input, constant)
     in_span: Span | None

@@ -15,4 +15,11 @@ Vec3 transport_rate(double latitude, double height, double v_north, double v_eas
   return Vec3(east_over_n, -v_north / m_plus_h, -east_over_n * std::tan(latitude));
 }
 
+// v = ( (M + h) lat', (N + h) cos(lat) lon', -h' ).
+Vec3 ned_velocity_from_geodetic_rates(double latitude, double height, const GeodeticRates& rates) {
+  return Vec3((meridian_radius(latitude) + height) * rates.latitude_rate,
+              (prime_vertical_radius(latitude) + height) * std::cos(latitude) * rates.longitude_rate,
+              -rates.height_rate);
+}
+
 }  // namespace worldc

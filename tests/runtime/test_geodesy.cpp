@@ -2,6 +2,7 @@
 // Ellipsoid) and closed forms.  GeographicLib takes and returns degrees; the
 // runtime radians.
 #include <worldc/geodesy.hpp>
+#include <worldc/transport_rate.hpp>
 
 #include <Eigen/LU>
 #include <GeographicLib/Ellipsoid.hpp>
@@ -341,5 +342,30 @@ TEST(Geodesy, NedFrameAtEqualsTheSeparateFunctionsExactly) {
     worldc::ned_frame_at(g, p, R);
     EXPECT_TRUE(p == worldc::ecef_from_geodetic(g));
     EXPECT_TRUE(R == worldc::rotation_ecef_from_ned(lat, lon));
+  }
+}
+
+// ned_velocity_from_geodetic_rates (worldc/transport_rate.hpp) against GeographicLib: the central
+// difference of Geocentric::Forward along the rates, turned into NED with Forward's own ENU-to-ECEF
+// rotation. 1 ms steps: the difference's own error (the path's curvature) is below 1e-9 m/s.
+TEST(Geodesy, NedVelocityFromGeodeticRatesIsTheDerivativeOfTheEcefPosition) {
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> lat(-89.0, 89.0), lon(-180.0, 180.0), h(-400.0, 20000.0);
+  std::uniform_real_distribution<double> angle_rate(-4e-5, 4e-5), height_rate(-60.0, 60.0);  // rad/s (about 250 m/s), m/s
+  const double dt = 1e-3;
+  for (int i = 0; i < 500; ++i) {
+    const double phi = lat(rng), lambda = lon(rng), height = h(rng);
+    const worldc::GeodeticRates rates = {angle_rate(rng), angle_rate(rng), height_rate(rng)};
+    const double dphi = rates.latitude_rate * dt / kDeg, dlambda = rates.longitude_rate * dt / kDeg;
+    const Vec3 v_ecef = (oracle_forward(phi + dphi, lambda + dlambda, height + rates.height_rate * dt) -
+                         oracle_forward(phi - dphi, lambda - dlambda, height - rates.height_rate * dt)) / (2.0 * dt);
+    double X, Y, Z;
+    std::vector<double> M(9);
+    earth().Forward(phi, lambda, height, X, Y, Z, M);  // M: ENU to ECEF, row-major
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> enu_to_ecef(M.data());
+    const Vec3 enu = enu_to_ecef.transpose() * v_ecef;
+    const Vec3 want(enu.y(), enu.x(), -enu.z());
+    const Vec3 got = worldc::ned_velocity_from_geodetic_rates(phi * kDeg, height, rates);
+    ASSERT_LT((got - want).norm(), 1e-6 * (1.0 + want.norm())) << phi << " " << lambda << " " << height;
   }
 }

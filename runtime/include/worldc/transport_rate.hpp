@@ -49,6 +49,18 @@ namespace worldc {
 /// \param v_east   east component v_e of the velocity relative to ECEF [m/s]
 Vec3 transport_rate(double latitude, double height, double v_north, double v_east);
 
+/// The velocity relative to ECEF, in NED axes [m/s], of a point at geodetic
+/// latitude phi and height h whose geodetic coordinates change at `rates`:
+///
+///     v = ( (M + h) phi',  (N + h) cos(phi) lambda',  -h' )
+///
+/// (M, N as above; the inverse of the rates in transport_rate's comment).
+///
+/// \param latitude geodetic latitude phi [rad]
+/// \param height   height h above the ellipsoid [m]
+/// \param rates    phi' and lambda' [rad/s], h' [m/s]
+Vec3 ned_velocity_from_geodetic_rates(double latitude, double height, const GeodeticRates& rates);
+
 }  // namespace worldc
 
 #endif  // WORLDC_TRANSPORT_RATE_HPP

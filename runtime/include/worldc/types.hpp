@@ -73,6 +73,15 @@ struct Geodetic {
   double height;     ///< height above the WGS-84 ellipsoid, along the normal [m]
 };
 
+/// The rates of a point's geodetic coordinates (Geodetic): the velocity of the
+/// point relative to the Earth-centred, Earth-fixed frame, written as the time
+/// derivatives of its latitude, longitude and height.
+struct GeodeticRates {
+  double latitude_rate;   ///< d(latitude)/dt, positive northward [rad/s]
+  double longitude_rate;  ///< d(longitude)/dt, positive eastward [rad/s]
+  double height_rate;     ///< d(height)/dt, positive up [m/s]
+};
+
 /// Aerospace 3-2-1 Euler angles from a parent frame to a child frame (see
 /// rotation.hpp): R_parent_child = Rz(yaw) * Ry(pitch) * Rx(roll).
 struct Euler321 {
