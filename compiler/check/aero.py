@@ -35,11 +35,21 @@ def aero(world: model.Model, element: model.Aero, sink: Sink) -> None:
 
 
 def surface(surface: model.Surface, sink: Sink) -> None:
-    """The sections of one surface: positive chords, and a span that goes one way, tip to tip."""
+    """The sections of one surface: positive chords (zero at a tip allowed), and a span that goes one
+    way, tip to tip."""
     name = surface.name
-    for section in surface.sections:
-        if not section.chord > 0:
-            sink.error("E341", f"a chord of surface '{name}' is {section.chord:g} m{_where(section)}; chords are positive", section.span)
+    last = len(surface.sections) - 1
+    for k, section in enumerate(surface.sections):
+        tip = k in (0, last)
+        if not (section.chord >= 0 if tip else section.chord > 0):
+            rule = "chords are positive, or zero at a tip" if not tip else "a tip's chord is zero or positive"
+            sink.error("E341", f"a chord of surface '{name}' is {section.chord:g} m{_where(section)}; {rule}", section.span)
+    if len(surface.sections) == 2 and not any(s.chord > 0 for s in surface.sections):
+        sink.error("E341", f"both chords of surface '{name}' are zero: it has no area", surface.sections[-1].span)
+    zero_tip = next((s for s in (surface.sections[0], surface.sections[-1]) if s.chord == 0), None)
+    if surface.shape_input and zero_tip is not None:
+        sink.error("E341", f"surface '{name}' has 'shape input' and a tip chord of zero{_where(zero_tip)}: the chords of a "
+                   "deforming surface are inputs from 1e-3 m (the 'chord' domain), so its declared tips cannot be zero", zero_tip.span)
     previous = None
     for first, second in zip(surface.sections, surface.sections[1:]):
         d = tuple(b - a for a, b in zip(first.point, second.point))

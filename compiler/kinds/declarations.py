@@ -36,7 +36,7 @@ def _listing(what: str, properties: tuple[str, ...]) -> str:
 
 _FRAME = ("position", "orientation", "twist_parent", "ellipsoid", "velocity", "angular_velocity")
 _AERO = ("position", "orientation", "density", "wake")
-_SURFACE = ("section", "geometry", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing", "shape")
+_SURFACE = ("section", "geometry", "planform", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing", "shape")
 
 KINDS: dict[str, DeclarationKind] = {
     k.keyword: k

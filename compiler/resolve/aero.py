@@ -83,16 +83,16 @@ def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.
         if word is None:
             return None
         reference = word.text
-    found = _sections(ctx, decl, props, ctx.attachments)
+    stations, stations_span = DEFAULT_STATIONS, None
+    if "stations" in props:
+        stations, stations_span = _stations(ctx, props["stations"])
+    found = _sections(ctx, decl, props, ctx.attachments, stations)
     lift_slope = DEFAULT_LIFT_SLOPE
     if "lift_slope" in props:
         lift_slope = ctx.scalar(props["lift_slope"], "lift_slope", "section lift slope (per_rad or per_deg)")
     zero_lift = 0.0
     if "zero_lift_angle" in props:
         zero_lift = ctx.scalar(props["zero_lift_angle"], "angle", "zero-lift angle of the sections")
-    stations, stations_span = DEFAULT_STATIONS, None
-    if "stations" in props:
-        stations, stations_span = _stations(ctx, props["stations"])
     spacing = "cosine"
     if "spacing" in props:
         word = _choice(ctx, props["spacing"], SPACINGS, "'spacing' is cosine (clustered toward the tips) or uniform")
@@ -149,14 +149,22 @@ def _stations(ctx: Context, prop: syntax.Property) -> tuple[int | None, syntax.S
     return int(count), args[0].span
 
 
-def _sections(ctx: Context, decl: syntax.Declaration, props, attachments) -> list[model.Section] | None:
+def _sections(ctx: Context, decl: syntax.Declaration, props, attachments, stations: int | None) -> list[model.Section] | None:
     sink = ctx.sink
     inline = props.get("section", [])
     geometry = props.get("geometry")
+    planform = props.get("planform")
     if inline and geometry is not None:
         sink.error("E341", "give the sections either as 'section' lines or in a 'geometry' file, not both", geometry.name.span,
                    Note("the first section line", inline[0].name.span, where="at"))
         return None
+    if planform is not None and (inline or geometry is not None):
+        other = geometry.name.span if geometry is not None else inline[0].name.span
+        sink.error("E341", "a 'planform' gives the sections: no 'section' lines or 'geometry' file with it", planform.name.span,
+                   Note("the other sections", other, where="at"))
+        return None
+    if planform is not None:
+        return _elliptic(ctx, planform, stations)
     if geometry is not None:
         args = geometry.args
         if len(args) != 1 or not isinstance(args[0], syntax.String):
@@ -185,6 +193,41 @@ def _sections(ctx: Context, decl: syntax.Declaration, props, attachments) -> lis
         sink.error("E341", f"surface '{decl.name.text}' has {len(found)} section{'s' if len(found) != 1 else ''}; it needs at least 2, one at each tip", where,
                    Note("write 'section (x, y, z) m chord C m twist T deg' lines, from one tip to the other"))
         return None
+    return found
+
+
+def _elliptic(ctx: Context, prop: syntax.Property, stations: int | None) -> list[model.Section] | None:
+    """`planform elliptic span B UNIT root_chord C UNIT`: an elliptic wing centred on the element's origin,
+    its quarter-chord line along y, untwisted, c(y) = C sqrt(1 - (2 y / B)^2), zero at both tips. Its
+    sections are at theta = pi j / (2 N), y = -(B/2) cos(theta), j = 0 ... 2 N: the nodes and the control
+    points of the N cosine-spaced strips, so that each strip's chord is the ellipse's."""
+    usage = "'planform' is 'elliptic span B m root_chord C m'"
+    args = list(prop.args)
+    words = [k for k, a in enumerate(args) if isinstance(a, syntax.Word) and a.text in ("span", "root_chord")]
+    if not args or not isinstance(args[0], syntax.Word) or args[0].text != "elliptic" or len(words) != 2 or words[0] != 1:
+        ctx.sink.error("E311", usage, (args[0] if args else prop.name).span)
+        return None
+    values = {}
+    for start, end in ((words[0], words[1]), (words[1], len(args))):
+        key = args[start].text
+        if key in values:
+            ctx.sink.error("E311", usage, args[start].span)
+            return None
+        values[key] = ctx.scalar(syntax.Property(args[start], tuple(args[start + 1:end]), prop.span), "length",
+                                 "the span" if key == "span" else "the chord at the root")
+    if None in values.values() or stations is None:
+        return None
+    span, root = values["span"], values["root_chord"]
+    if not (span > 0 and root > 0):
+        ctx.sink.error("E341", "an elliptic planform needs a positive span and root chord", prop.name.span)
+        return None
+    count = 2 * stations
+    found = []
+    for j in range(count + 1):
+        theta = math.pi * j / count
+        chord = 0.0 if j in (0, count) else root * math.sin(theta)
+        found.append(model.Section((0.0, -0.5 * span * math.cos(theta), 0.0), chord, 0.0, prop.span,
+                                   f"section {j + 1} of {count + 1} of the elliptic planform"))
     return found
 
 

@@ -89,14 +89,19 @@ double polyline_length(const SurfaceSpec& spec) {
 bool sections_valid(const SurfaceSpec& spec) {
   if (spec.sections == 0 || spec.section_count < 2 || spec.stations < 1) return false;
   if (!is_finite(spec.lift_slope) || !is_finite(spec.zero_lift_angle)) return false;
+  bool area = false;
   for (std::size_t j = 0; j < spec.section_count; ++j) {
     const Section& q = spec.sections[j];
+    // A tip's chord may be zero (an elliptic or pointed tip): the strips' chords, interpolated at
+    // their control points inside the span, stay positive if any section's is.
+    const bool tip = j == 0 || j + 1 == spec.section_count;
     if (!is_finite(q.quarter_chord.x) || !is_finite(q.quarter_chord.y) ||
         !is_finite(q.quarter_chord.z) || !is_finite(q.chord) || !is_finite(q.twist) ||
-        !(q.chord > 0.0))
+        !(tip ? q.chord >= 0.0 : q.chord > 0.0))
       return false;
+    area = area || q.chord > 0.0;
   }
-  return polyline_length(spec) > 0.0;
+  return area && polyline_length(spec) > 0.0;
 }
 
 /// Writes the strips (no checks); returns false if a bound segment is

@@ -139,9 +139,23 @@ TEST(Planform, RejectsUnusableSurfaces) {
   bad = spec;
   bad.lift_slope = kNaN;
   EXPECT_FALSE(is_valid(bad));
-  const Section zero_chord[] = {{{0.0, -1.0, 0.0}, 0.0, 0.0}, {{0.0, 1.0, 0.0}, 1.0, 0.0}};
+  // A zero chord: at a tip, accepted (its strips' chords, taken inside the span, are positive); inside
+  // the span, or at both tips of a two-section surface (no area), refused.
+  const Section zero_tip[] = {{{0.0, -1.0, 0.0}, 0.0, 0.0}, {{0.0, 1.0, 0.0}, 1.0, 0.0}};
   bad = spec;
-  bad.sections = zero_chord;
+  bad.sections = zero_tip;
+  EXPECT_TRUE(is_valid(bad));
+  for (const Strip& s : strips(bad)) EXPECT_GT(s.chord, 0.0);
+  const Section zero_inside[] = {{{0.0, -1.0, 0.0}, 1.0, 0.0}, {{0.0, 0.0, 0.0}, 0.0, 0.0}, {{0.0, 1.0, 0.0}, 1.0, 0.0}};
+  bad.sections = zero_inside;
+  bad.section_count = 3;
+  EXPECT_FALSE(is_valid(bad));
+  const Section zero_both[] = {{{0.0, -1.0, 0.0}, 0.0, 0.0}, {{0.0, 1.0, 0.0}, 0.0, 0.0}};
+  bad.sections = zero_both;
+  bad.section_count = 2;
+  EXPECT_FALSE(is_valid(bad));
+  const Section negative_tip[] = {{{0.0, -1.0, 0.0}, -0.1, 0.0}, {{0.0, 1.0, 0.0}, 1.0, 0.0}};
+  bad.sections = negative_tip;
   EXPECT_FALSE(is_valid(bad));
   const Section same_point[] = {{{0.0, 1.0, 0.0}, 1.0, 0.0}, {{0.0, 1.0, 0.0}, 1.0, 0.0}};
   bad.sections = same_point;

@@ -70,6 +70,12 @@ surface EllipticWingAligned : EllipticAligned
     geometry   "elliptic.sections"
     lift_slope 5.7 per_rad
 
+aero EllipticPlanform : Wing               # the same ellipse by name: zero-chord tips
+    density 1.225 kg/m^3
+surface EllipticPlanformWing : EllipticPlanform
+    planform   elliptic span 12 m root_chord 2.546479089470325 m
+    lift_slope 5.7 per_rad
+
 aero Rect : Wing
     density 1.225 kg/m^3
 surface RectWing : Rect
@@ -97,6 +103,7 @@ query elliptic       = aero_wrench of Elliptic in Wing
 query elliptic_2n    = aero_wrench of Elliptic2N in Wing
 query elliptic_delta = delta_wrench of Elliptic in Wing
 query elliptic_aligned = aero_wrench of EllipticAligned in Wing
+query elliptic_planform = aero_wrench of EllipticPlanform in Wing
 query rect           = aero_wrench of Rect in Wing
 query rect_2n        = aero_wrench of Rect2N in Wing
 query rect_delta     = delta_wrench of Rect in Wing
@@ -235,6 +242,20 @@ def test_elliptic_wing_against_prandtl(results):
     cl_2n, _ = _coefficients(results["clean"], "elliptic_2n", area)
     assert abs(cl_2n / cl - 1.0) < 0.005
     assert abs(cl_2n / ALPHA / prandtl - 1.0) <= abs(cl / ALPHA / prandtl - 1.0)
+
+
+def test_elliptic_planform_by_name_against_prandtl(results):
+    """`planform elliptic` (issue 18): its tips have zero chord, its sections sit at the strips' nodes and
+    control points; against Prandtl with the exact area pi b c0 / 4 (AR 6)."""
+    area = math.pi * ELLIPTIC_SPAN * ELLIPTIC_ROOT / 4.0
+    aspect = ELLIPTIC_SPAN**2 / area
+    cl, cdi = _coefficients(results["clean"], "elliptic_planform", area)
+    prandtl = A0 / (1.0 + A0 / (math.pi * aspect))
+    print(f"planform elliptic: CL/alpha / Prandtl - 1 = {cl / ALPHA / prandtl - 1:+.5f}, e - 1 = {cl**2 / (math.pi * aspect * cdi) - 1:+.5f}")
+    assert abs(cl / ALPHA / prandtl - 1.0) < 0.005, (cl / ALPHA, prandtl)
+    assert abs(cl**2 / (math.pi * aspect * cdi) - 1.0) < 0.005
+    force, moment = _wrench(results["clean"], "elliptic_planform")
+    assert abs(force[1]) < 1e-9 * abs(force[2]) and abs(moment[0]) < 1e-9 * abs(force[2]) * ELLIPTIC_SPAN
 
 
 def test_rectangular_wing_against_glauert(results):

@@ -86,6 +86,7 @@ AERO_OPTIONS = {
     "wake": [(f"    density 1.2 kg/m^3\n    wake {w}\n", None) for w in resolve_aero.WAKES],
     "section": [(None, AERO_DEFAULT[1] + "    section (0, 6, 0) m  chord 0.5 m  twist -2 deg\n")],
     "geometry": [(None, '    geometry "minimal.sections"\n')],
+    "planform": [(None, "    planform elliptic span 10 m root_chord 1 m\n    stations 8\n")],
     "reference": [(None, AERO_DEFAULT[1] + f"    reference {r}\n") for r in resolve_aero.REFERENCES],
     "lift_slope": [(None, AERO_DEFAULT[1] + "    lift_slope 5.7 per_rad\n")],
     "zero_lift_angle": [(None, AERO_DEFAULT[1] + "    zero_lift_angle -2 deg\n")],

@@ -104,7 +104,7 @@ const std::size_t default_stations = 40;
  **********************************************************************/
 struct Section {
   Cartesian quarter_chord;  ///< point of the quarter-chord line, in A [m]
-  double chord;             ///< section chord c > 0 [m]
+  double chord;             ///< section chord c > 0 [m] (c >= 0 at the two tips)
   double twist;             ///< [rad], positive leading edge up (adds to the angle of attack)
 };
 
@@ -149,7 +149,8 @@ struct Strip {
 
 /**
  * True if spec can be discretized: sections non-null, section_count >= 2,
- * stations >= 1, every number finite, every chord > 0, L > 0, and no strip
+ * stations >= 1, every number finite, every chord > 0 (>= 0 at the two tips,
+ * one of them > 0 when there are only two sections), L > 0, and no strip
  * whose bound segment is parallel to x (|s x x| <= 1e-9).
  **********************************************************************/
 bool is_valid(const SurfaceSpec& spec);
