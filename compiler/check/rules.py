@@ -206,6 +206,12 @@ def _origin_owner(world: model.Model, name: str) -> str:
 
 
 def _query(world: model.Model, query: model.Query, sink: Sink) -> None:
+    if query.kind == "coefficients":
+        aero = next((a for a in world.aeros if a.name == query.of), None)
+        if aero is not None and aero.reference is None:
+            sink.error("E408", f"query '{query.name}' asks for the coefficients of aero element '{aero.name}', which declares no "
+                       "reference geometry", query.span,
+                       Note(f"give '{aero.name}' 'reference_area S m^2', 'reference_span b m' and 'reference_chord c m'", aero.span))
     geodetic = coordinates.KINDS.get(query.representation)
     if geodetic is not None and geodetic.geodetic:
         reference = world.frame(query.relative_to)

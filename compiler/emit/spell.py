@@ -21,7 +21,8 @@ _NAMESPACE_OF_FUNCTION = {
     "worldc::wind": tuple(f for m in wind_models.MODELS.values() for f in m.functions),
 }
 FUNCTIONS = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_FUNCTION.items() for name in names}
-FUNCTIONS.update({"aero_section": "worldc::aero::section", "aero_check_shape": "worldc::aero::check_shape"})
+FUNCTIONS.update({"aero_section": "worldc::aero::section", "aero_check_shape": "worldc::aero::check_shape",
+                  "aero_reference": "worldc::aero::reference"})
 # A coordinate or orientation kind's functions are its registry entry's: KIND.maker, KIND.to_cartesian,
 # KIND.to_rotation, KIND.reader (the function that reads a result in that representation).
 for _kinds in (coordinates.KINDS, orientations.KINDS):

@@ -99,6 +99,9 @@ KINDS: dict[str, QueryKind] = {
         _kind("aero_wrench", "aero element", ("of", "in"), ("of", "in"), "'aero_wrench of AERO in C'", "aero"),
         _kind("delta_wrench", "aero element", ("of", "in"), ("of", "in"), "'delta_wrench of AERO in C'", "aero"),
         _kind("mean_wind", "aero element", ("of", "in"), ("of", "in"), "'mean_wind of AERO in C'", "aero"),
+        _kind("coefficients", "aero element", ("of",), ("of",), "'coefficients of AERO'", "aero",
+              "coefficients are in the element's wind and body axes, by definition",
+              types=(("Coefficients", "worldc::aero::Coefficients"),)),
         _kind("circulation", "surface", ("of",), ("of",), "'circulation of SURFACE'", "aero", _PER_STRIP),
         _kind("angle_of_attack", "surface", ("of",), ("of",), "'angle_of_attack of SURFACE'", "aero", _PER_STRIP),
     )

@@ -19,6 +19,7 @@ UNITS: dict[str, dict[str, float]] = {
     "force": {"N": 1.0, "kN": 1000.0, "lbf": 4.4482216152605},
     "moment": {"N.m": 1.0, "kN.m": 1000.0, "lbf.ft": 4.4482216152605 * 0.3048},
     "circulation": {"m^2/s": 1.0, "ft^2/s": 0.3048**2},
+    "area": {"m^2": 1.0, "ft^2": 0.3048**2},
     "lift_slope": {"per_rad": 1.0, "per_deg": 180.0 / math.pi},
 }
 
@@ -26,7 +27,7 @@ UNITS: dict[str, dict[str, float]] = {
 # of describe and run name them.
 SI_UNIT: dict[str, str] = {"length": "m", "angle": "rad", "velocity": "m/s", "angular_velocity": "rad/s", "time": "s",
            "mass": "kg", "density": "kg/m^3", "force": "N", "moment": "N.m", "circulation": "m^2/s", "lift_slope": "1/rad",
-           "dimensionless": "1"}
+           "area": "m^2", "dimensionless": "1"}
 
 KIND_OF_UNIT: dict[str, str] = {unit: kind for kind, table in UNITS.items() for unit in table}
 

@@ -11,7 +11,7 @@ from .. import naming
 from ..kinds import coordinates, orientations, queries
 from ..kinds.units import SI_UNIT
 from ..resolve import model
-from .ir import (TWIST, VEC3, Assign, Binary, Call, Comment, Declare, Do, Element, Field, FrameTag, Integer, Local, Loop, Make, Member, Method, Param, Return, T, Transposed, UnlessOk, Variable)
+from .ir import (TWIST, VEC3, Assign, Binary, Call, Comment, Declare, Do, Element, Field, FrameTag, Integer, Local, Loop, Make, Member, Method, Number, Param, Return, T, Transposed, UnlessOk, Variable)
 
 from .records import _ONE, _ZERO, Column, QueryPlan, check_call
 from .poses import _applied, _apply, _called, _Part, _Pose, _rotated
@@ -204,6 +204,8 @@ class QueryPlanning:
         element, axes = query.of, query.in_frame
         binding = self.aero_bindings[element]
         line = Member(binding.member)
+        if query.kind == "coefficients":
+            return _coefficients_query(self.world, query, line)
         rotate = self._rotation(axes, element)
         if query.kind == "mean_wind":
             return_type = T("WindAt", FrameTag(element), FrameTag(axes))
@@ -265,6 +267,32 @@ class QueryPlanning:
                    + _vector_columns(name, Method(r, "moment"), ".moment", "N.m", f"moment about O_{target_frame}"))
         return QueryPlan(name, description, return_type, naming.typedef(name), tuple(parameters), body, tuple(variables), tuple(columns),
                          tuple(arguments), outputs)
+
+
+def _coefficients_query(world: model.Model, query: model.Query, line: Member) -> QueryPlan:
+    """CL, CD, CY, Cl, Cm, Cn of the full flow's wrench for the element's reference geometry, with the
+    angles and dynamic pressure of the mean flow at its origin (worldc/aero/coefficients.hpp)."""
+    name, element = query.name, query.of
+    area, span, chord = next(a for a in world.aeros if a.name == element).reference
+    return_type = T("Coefficients")
+    body = (Return(Method(line, "full_coefficients", (Call("aero_reference", (Number(area), Number(span), Number(chord))),))),)
+    description = (f"force and moment coefficients of the full flow on aero element '{element}' (S = {area:g} m^2, "
+                   f"b = {span:g} m, c = {chord:g} m), for the mean flow at O_{element}")
+    r = Local("r")
+    columns = tuple(Column(f"{name}.{column}", unit, meaning, Field(r, field)) for column, field, unit, meaning in _COEFFICIENTS)
+    return QueryPlan(name, description, return_type, naming.typedef(name), (), body, (), (), (), columns)
+
+
+# The columns of a coefficients query: (column, field of worldc::aero::Coefficients, unit, meaning).
+_COEFFICIENTS = (("CL", "lift", "1", "lift coefficient, normal to the airspeed in the x-z plane"),
+                 ("CD", "drag", "1", "drag coefficient (induced), against the airspeed"),
+                 ("CY", "side", "1", "side-force coefficient"),
+                 ("Cl", "roll", "1", "rolling-moment coefficient, about x, over q S b"),
+                 ("Cm", "pitch", "1", "pitching-moment coefficient, about y, over q S c"),
+                 ("Cn", "yaw", "1", "yawing-moment coefficient, about z, over q S b"),
+                 ("alpha", "alpha", "rad", "angle of attack of the mean flow"),
+                 ("beta", "beta", "rad", "sideslip angle of the mean flow"),
+                 ("q", "dynamic_pressure", "Pa", "dynamic pressure of the mean flow"))
 
 
 def _reuse_note(part: _Part | None, kind: str, reference: str, subject: str) -> str:

@@ -58,9 +58,26 @@ def aero(ctx: Context, entry, decl: syntax.Declaration, index: int) -> tuple[mod
         word = _choice(ctx, props["wake"], WAKES, "'wake' is fixed (trailing vortices along -x of the element) or aligned (along the mean flow)")
         ok = ok and word is not None
         wake = word.text if word else wake
+    reference = []
+    for key, kind, what in (("reference_area", "area", "the reference area S of the coefficients"),
+                            ("reference_span", "length", "the reference span b of the rolling and yawing moments"),
+                            ("reference_chord", "length", "the reference chord c of the pitching moment")):
+        if key in props:
+            value = ctx.scalar(props[key], kind, what)
+            if value is not None and not value > 0:
+                sink.error("E310", f"'{key}' of aero element '{name}' must be positive", props[key].args[0].span)
+                value = None
+            ok = ok and value is not None
+            reference.append(value)
+    given = [key for key in ("reference_area", "reference_span", "reference_chord") if key in props]
+    if given and len(given) < 3:
+        missing = [key for key in ("reference_area", "reference_span", "reference_chord") if key not in props]
+        sink.error("E340", f"aero element '{name}' gives {', '.join(given)} but not {', '.join(missing)}: coefficients need all three",
+                   props[given[0]].name.span)
+        ok = False
     if not ok:
         return None
-    return frame, model.Aero(name, decl.name.span, density, wake, index)
+    return frame, model.Aero(name, decl.name.span, density, wake, index, tuple(reference) if given else None)
 
 
 def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Surface | None:

@@ -205,6 +205,8 @@ class Aero:
     density: WindParameter  # air density [kg/m^3], constant or input
     wake: str  # fixed (trailing legs along -x of the element) | aligned (along the mean flow, each step)
     index: int
+    # (S [m^2], b [m], c [m]) of its coefficients, or None when not declared (then no 'coefficients' query, E408)
+    reference: tuple[float, float, float] | None = None
 
 
 @dataclass(frozen=True)

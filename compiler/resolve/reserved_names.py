@@ -1032,6 +1032,7 @@ MACROS: dict[str, str] = {
     'WNOHANG': '<bits/waitflags.h>',
     'WNOWAIT': '<bits/waitflags.h>',
     'WORD_BIT': '<bits/xopen_lim.h>',
+    'WORLDC_AERO_COEFFICIENTS_HPP': '<worldc/aero/coefficients.hpp>',
     'WORLDC_AERO_LIFTING_LINE_HPP': '<worldc/aero/lifting_line.hpp>',
     'WORLDC_AERO_PLANFORM_HPP': '<worldc/aero/planform.hpp>',
     'WORLDC_AERO_SPANWISE_HPP': '<worldc/aero/spanwise.hpp>',

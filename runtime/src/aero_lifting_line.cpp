@@ -73,7 +73,9 @@ LiftingLine::LiftingLine(const SurfaceSpec* surfaces, std::size_t surface_count,
       flow_(),
       full_(),
       average_(),
-      mean_wind_(Vec3::Zero()) {
+      mean_wind_(Vec3::Zero()),
+      mean_air_velocity_(Vec3::Zero()),
+      density_(0.0) {
   std::size_t n = 0;
   for (std::size_t k = 0; k < surface_count; ++k) n += surfaces[k].stations;
   Strip blank;
@@ -179,6 +181,8 @@ void LiftingLine::step(const Vec3* wind, const Twist& motion, double density) {
   Vec3 weighted = Vec3::Zero();
   for (std::size_t i = 0; i < n; ++i) weighted += strips_[i].area * wind[i];
   mean_wind_ = area_ > 0.0 ? Vec3(weighted / area_) : Vec3(Vec3::Zero());
+  mean_air_velocity_ = mean_wind_ - motion.linear;
+  density_ = density;
 
   // Average flow first: its mean air velocity aligns the wake.
   Vec3 sum = Vec3::Zero();

@@ -12,6 +12,7 @@ add_executable(worldc_aero_tests
   test_prandtl.cpp
   test_glauert.cpp
   test_flow.cpp
+  test_coefficients.cpp
   test_convergence.cpp)
 set_target_properties(worldc_aero_tests PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)

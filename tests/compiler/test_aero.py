@@ -72,6 +72,9 @@ surface EllipticWingAligned : EllipticAligned
 
 aero EllipticPlanform : Wing               # the same ellipse by name: zero-chord tips
     density 1.225 kg/m^3
+    reference_area  24 m^2                 # pi b c0 / 4
+    reference_span  12 m
+    reference_chord 2 m
 surface EllipticPlanformWing : EllipticPlanform
     planform   elliptic span 12 m root_chord 2.546479089470325 m
     lift_slope 5.7 per_rad
@@ -104,6 +107,7 @@ query elliptic_2n    = aero_wrench of Elliptic2N in Wing
 query elliptic_delta = delta_wrench of Elliptic in Wing
 query elliptic_aligned = aero_wrench of EllipticAligned in Wing
 query elliptic_planform = aero_wrench of EllipticPlanform in Wing
+query elliptic_coefficients = coefficients of EllipticPlanform
 query rect           = aero_wrench of Rect in Wing
 query rect_2n        = aero_wrench of Rect2N in Wing
 query rect_delta     = delta_wrench of Rect in Wing
@@ -256,6 +260,33 @@ def test_elliptic_planform_by_name_against_prandtl(results):
     assert abs(cl**2 / (math.pi * aspect * cdi) - 1.0) < 0.005
     force, moment = _wrench(results["clean"], "elliptic_planform")
     assert abs(force[1]) < 1e-9 * abs(force[2]) and abs(moment[0]) < 1e-9 * abs(force[2]) * ELLIPTIC_SPAN
+
+
+def test_coefficients_of_the_elliptic_planform(results):
+    """`coefficients of AERO` (issue 18): the wrench over q S (b, c), in wind and body axes, from the mean
+    flow; against the wrench's own coefficients here, Prandtl's lift slope and e = 1, and the flight
+    condition of the rows."""
+    q = 0.5 * RHO * SPEED**2
+    for case in ("clean", "uniform", "rolling"):  # uniform winds: the mean wind is the row's
+        row = results[case]
+        force, moment = _wrench(row, "elliptic_planform")
+        wind = np.array(next(c[1] for c in CASES if c[0] == case), dtype=float)
+        v = np.array([SPEED * math.cos(ALPHA), 0.0, SPEED * math.sin(ALPHA)]) - wind  # the wing relative to the air
+        alpha, beta, speed = math.atan2(v[2], v[0]), math.asin(v[1] / np.linalg.norm(v)), np.linalg.norm(v)
+        x_w, z_w = v / speed, np.array([-math.sin(alpha), 0.0, math.cos(alpha)])
+        y_w = np.cross(z_w, x_w)
+        qs = 0.5 * RHO * speed**2 * 24.0
+        want = {"CL": -force @ z_w / qs, "CD": -force @ x_w / qs, "CY": force @ y_w / qs, "Cl": moment[0] / (qs * 12.0),
+                "Cm": moment[1] / (qs * 2.0), "Cn": moment[2] / (qs * 12.0), "alpha": alpha, "beta": beta, "q": qs / 24.0}
+        for key, value in want.items():
+            got = row[f"elliptic_coefficients.{key}"]
+            assert abs(got - value) <= 1e-9 * max(1.0, abs(value)), (case, key, got, value)
+    clean = results["clean"]
+    assert abs(clean["elliptic_coefficients.q"] - q) < 1e-9 * q and abs(clean["elliptic_coefficients.alpha"] - ALPHA) < 1e-12
+    prandtl = A0 / (1.0 + A0 / (math.pi * 6.0))
+    cl, cd = clean["elliptic_coefficients.CL"], clean["elliptic_coefficients.CD"]
+    assert abs(cl / ALPHA / prandtl - 1.0) < 0.005 and abs(cl**2 / (math.pi * 6.0 * cd) - 1.0) < 0.005
+    assert results["rolling"]["elliptic_coefficients.Cl"] < -1e-3  # roll damping: the right wing down is resisted
 
 
 def test_rectangular_wing_against_glauert(results):

@@ -53,7 +53,8 @@ aero X : B
 {aero}
 surface S : X
 {surface}"""
-AERO_DEFAULT = ("    density 1.2 kg/m^3\n", "    section (0, -5, 0) m  chord 1 m\n    section (0, 5, 0) m  chord 1 m\n")
+REFERENCE = "    reference_area 10 m^2\n    reference_span 10 m\n    reference_chord 1 m\n"
+AERO_DEFAULT = ("    density 1.2 kg/m^3\n" + REFERENCE, "    section (0, -5, 0) m  chord 1 m\n    section (0, 5, 0) m  chord 1 m\n")
 
 # One query of each kind, with the clauses it needs; options are added by `_query_variants`.
 QUERY = {
@@ -68,6 +69,7 @@ QUERY = {
     "wind": "wind of B in A",
     "relative_wind": "relative_wind of B in A",
     "aero_wrench": "aero_wrench of X in B",
+    "coefficients": "coefficients of X",
     "delta_wrench": "delta_wrench of X in B",
     "mean_wind": "mean_wind of X in B",
     "circulation": "circulation of S",
@@ -83,6 +85,8 @@ AERO_OPTIONS = {
     "position": [("    density 1.2 kg/m^3\n    position cartesian (1, 0, 0) m\n", None)],
     "orientation": [("    density 1.2 kg/m^3\n    orientation euler321 (10 deg, 0 deg, 0 deg)\n", None)],
     "density": [("    density input\n", None)],
+    **{key: [("    density 1.2 kg/m^3\n" + REFERENCE.replace(" 10 m^2", " 107.6 ft^2" if key == "reference_area" else " 10 m^2"), None)]
+       for key in ("reference_area", "reference_span", "reference_chord")},
     "wake": [(f"    density 1.2 kg/m^3\n    wake {w}\n", None) for w in resolve_aero.WAKES],
     "section": [(None, AERO_DEFAULT[1] + "    section (0, 6, 0) m  chord 0.5 m  twist -2 deg\n")],
     "geometry": [(None, '    geometry "minimal.sections"\n')],

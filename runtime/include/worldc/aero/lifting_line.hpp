@@ -121,6 +121,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <worldc/aero/coefficients.hpp>
 #include <worldc/aero/planform.hpp>
 #include <worldc/screw.hpp>
 #include <worldc/types.hpp>
@@ -222,6 +223,16 @@ public:
   Wrench delta() const { return full_.wrench - average_.wrench; }
   /// wbar of the last step [m/s, A axes]; zero before the first.
   const Vec3& mean_wind() const { return mean_wind_; }
+  /// wbar - V(O_A/Earth) of the last step: the mean flow's air velocity at the
+  /// element's origin [m/s, A axes]; zero before the first.
+  const Vec3& mean_air_velocity() const { return mean_air_velocity_; }
+  /// The air density of the last step [kg/m^3]; zero before the first.
+  double density() const { return density_; }
+  /// The coefficients (coefficients.hpp) of the full flow's wrench, for the
+  /// mean flow's airspeed and direction at the origin.
+  Coefficients full_coefficients(const Reference& reference) const {
+    return coefficients(full_.wrench, mean_air_velocity_, density_, reference);
+  }
 
 private:
   void build_influence();
@@ -240,6 +251,8 @@ private:
   Loads full_;
   Loads average_;
   Vec3 mean_wind_;
+  Vec3 mean_air_velocity_;
+  double density_;
 };
 
 }  // namespace aero
