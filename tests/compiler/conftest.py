@@ -64,6 +64,27 @@ def euler321(yaw: float, pitch: float, roll: float):
     return rz @ ry @ rx
 
 
+def wgs84_radii(latitude: float) -> tuple[float, float]:
+    """(M, N): the meridian and prime-vertical radii of curvature of WGS-84 at a geodetic latitude [m],
+    for the tests' independent computations."""
+    import math
+
+    a, f = 6378137.0, 1.0 / 298.257223563
+    e2 = f * (2.0 - f)
+    w = math.sqrt(1.0 - e2 * math.sin(latitude) ** 2)
+    return a * (1.0 - e2) / w ** 3, a / w
+
+
+def transport_rate(latitude: float, height: float, v_ned):
+    """Omega(NED/ECEF) in NED axes from the velocity in NED axes (MOTION-AND-WIND.md §9.3), by numpy."""
+    import math
+
+    import numpy as np
+
+    M, N = wgs84_radii(latitude)
+    return np.array([v_ned[1] / (N + height), -v_ned[0] / (M + height), -v_ned[1] * math.tan(latitude) / (N + height)])
+
+
 def run_csv(folder: Path, cache: dict, world: str, columns: list[str], rows: list) -> tuple[subprocess.CompletedProcess, Path]:
     """`worldc run` of the world text over a CSV of `columns` and `rows`, in `folder`: the process and the
     output file (read it with csv.DictReader when the run succeeded)."""
@@ -75,3 +96,15 @@ def run_csv(folder: Path, cache: dict, world: str, columns: list[str], rows: lis
     with open(inputs, "w", newline="") as handle:
         csv.writer(handle).writerows([columns] + rows)
     return run_worldc("run", str(path), "--inputs", str(inputs), "-o", str(output), env=cache), output
+
+
+def run_csv_rows(folder: Path, cache: dict, world: str, columns: list[str], rows: list) -> list[dict[str, str]]:
+    """`run_csv` that must succeed: its output rows, one for each input row."""
+    import csv
+
+    done, output = run_csv(folder, cache, world, columns, rows)
+    assert done.returncode == 0, done.stderr
+    with open(output) as handle:
+        out = list(csv.DictReader(handle))
+    assert len(out) == len(rows)
+    return out

@@ -6,15 +6,11 @@ with `velocity from`. The runtime's conversion itself is checked against Geograp
 
 from __future__ import annotations
 
-import csv
 import math
 
 import numpy as np
 
-from conftest import euler321, run_worldc
-
-A, F = 6378137.0, 1.0 / 298.257223563  # WGS-84
-E2 = F * (2.0 - F)
+from conftest import euler321, run_csv_rows, transport_rate, wgs84_radii
 
 RATES = """world rates
 
@@ -51,27 +47,17 @@ def ned_axes(lat: float, lon: float) -> np.ndarray:
 
 
 def test_a_velocity_given_as_geodetic_rates(tmp_path, cache):
-    world = tmp_path / "rates.world"
-    world.write_text(RATES)
     rng = np.random.default_rng(1812)
     rows = [[0.1 * k, rng.uniform(-1.4, 1.4), rng.uniform(-3.1, 3.1), rng.uniform(0.0, 12000.0),
              rng.uniform(-4e-5, 4e-5), rng.uniform(-4e-5, 4e-5), rng.uniform(-30.0, 30.0),
              rng.uniform(-3.1, 3.1), rng.uniform(-1.4, 1.4), rng.uniform(-3.1, 3.1), 0.01, -0.02, 0.03] for k in range(30)]
-    with open(tmp_path / "in.csv", "w", newline="") as handle:
-        csv.writer(handle).writerows([["t", *COLUMNS], *rows])
-    done = run_worldc("run", str(world), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
-    assert done.returncode == 0, done.stderr
-    with open(tmp_path / "out.csv") as handle:
-        out = list(csv.DictReader(handle))
-    assert len(out) == len(rows)
-    for row, got in zip(rows, out):
+    for row, got in zip(rows, run_csv_rows(tmp_path, cache, RATES, ["t", *COLUMNS], rows)):
         v = dict(zip(COLUMNS, row[1:]))
         lat, lon, h = v["NED.position.latitude"], v["NED.position.longitude"], v["NED.position.height"]
-        w = math.sqrt(1.0 - E2 * math.sin(lat) ** 2)
-        M, N = A * (1.0 - E2) / w ** 3, A / w
+        M, N = wgs84_radii(lat)
         v_ned = np.array([(M + h) * v["NED.velocity.latitude_rate"], (N + h) * math.cos(lat) * v["NED.velocity.longitude_rate"],
                           -v["NED.velocity.height_rate"]])
-        transport = np.array([v_ned[1] / (N + h), -v_ned[0] / (M + h), -v_ned[1] * math.tan(lat) / (N + h)])
+        transport = transport_rate(lat, h, v_ned)
         R_ned_body = euler321(v["Body.orientation.yaw"], v["Body.orientation.pitch"], v["Body.orientation.roll"])
         for name, want, scale in (("v_ned", v_ned, 1.0), ("v_ecef", ned_axes(lat, lon) @ v_ned, 1.0),
                                   ("w_ned", transport, 1e-5), ("v_body", R_ned_body.T @ v_ned, 1.0)):

@@ -4,15 +4,11 @@ transport rate (MOTION-AND-WIND.md §9.3) follows from the body's velocity turne
 
 from __future__ import annotations
 
-import csv
 import math
 
 import numpy as np
 
-from conftest import euler321, run_worldc
-
-A, F = 6378137.0, 1.0 / 298.257223563  # WGS-84
-E2 = F * (2.0 - F)
+from conftest import euler321, run_csv_rows, transport_rate
 
 CARRIED = """world carried
 
@@ -59,24 +55,13 @@ def _rows(count: int):
 
 
 def test_a_carried_ned_frame_takes_its_bodys_velocity(tmp_path, cache):
-    world = tmp_path / "carried.world"
-    world.write_text(CARRIED)
     rows = _rows(30)
-    with open(tmp_path / "in.csv", "w", newline="") as handle:
-        csv.writer(handle).writerows([["t", *COLUMNS], *rows])
-    done = run_worldc("run", str(world), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
-    assert done.returncode == 0, done.stderr
-    with open(tmp_path / "out.csv") as handle:
-        out = list(csv.DictReader(handle))
-    assert len(out) == len(rows)
-    for row, got in zip(rows, out):
+    for row, got in zip(rows, run_csv_rows(tmp_path, cache, CARRIED, ["t", *COLUMNS], rows)):
         v = dict(zip(COLUMNS, row[1:]))
         lat, h = v["TankerNED.position.latitude"], v["TankerNED.position.height"]
         R_ned_body = euler321(v["TankerBody.orientation.yaw"], v["TankerBody.orientation.pitch"], v["TankerBody.orientation.roll"])
         v_ned = R_ned_body @ np.array([v[f"TankerBody.velocity.{c}"] for c in "xyz"])
-        w = math.sqrt(1.0 - E2 * math.sin(lat) ** 2)
-        M, N = A * (1.0 - E2) / w ** 3, A / w
-        transport = np.array([v_ned[1] / (N + h), -v_ned[0] / (M + h), -v_ned[1] * math.tan(lat) / (N + h)])
+        transport = transport_rate(lat, h, v_ned)
         # The probe relative to the NED frame: the body's rate relative to NED (its own minus the
         # transport rate, both relative to ECEF) about the lever arm, in NED axes.
         omega_body = R_ned_body @ np.array([v[f"TankerBody.angular_velocity.{c}"] for c in "xyz"])
