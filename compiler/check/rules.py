@@ -27,15 +27,6 @@ def check(world: model.Model, sink: Sink) -> None:
     chains = not broken
     for frame in world.frames:
         _frame(world, frame, sink)
-        if frame.velocity is not None and frame.velocity.kind == "from":
-            _velocity_from(world, frame, frame.velocity, sink)
-        if frame.velocity is not None and frame.velocity.kind == "wgs84_rates":
-            position, orientation = frame.position, frame.orientation
-            if (position is None or position.kind != "wgs84" or position.values is not None or orientation is None
-                    or orientation.kind != "ned" or frame.twist_parent != frame.pose_parent):
-                sink.error("E317", f"'velocity wgs84_rates' of '{frame.name}' needs 'position wgs84 input', 'orientation ned' and "
-                           "the twist parent equal to the pose parent (the ellipsoid frame): the rates are those of the "
-                           "frame's own latitude, longitude and height", frame.velocity.span)
     for query in world.queries:
         _query(world, query, sink)
         kind = queries.KINDS[query.kind]
@@ -154,6 +145,15 @@ def _frame(world: model.Model, frame: model.Frame, sink: Sink) -> None:
         elif frame.velocity is None:
             sink.error("E315", f"'angular_velocity transport_rate' of '{frame.name}' follows from its velocity over the ellipsoid: declare 'velocity input in FRAME'",
                        angular.span)
+    velocity = frame.velocity
+    if velocity is not None and velocity.kind == "from":
+        _velocity_from(world, frame, velocity, sink)
+    if velocity is not None and velocity.kind == "wgs84_rates":
+        ned = position is not None and position.kind == "wgs84" and orientation is not None and orientation.kind == "ned"
+        if not ned or position.values is not None or frame.twist_parent != frame.pose_parent:
+            sink.error("E317", f"'velocity wgs84_rates' of '{frame.name}' needs 'position wgs84 input', 'orientation ned' and "
+                       "the twist parent equal to the pose parent (the ellipsoid frame): the rates are those of the "
+                       "frame's own latitude, longitude and height", velocity.span)
     if orientation is not None and orientation.kind == "quaternion_wxyz" and orientation.values is not None:
         norm = math.sqrt(sum(v * v for v in orientation.values))
         if abs(norm - 1.0) > CONSTANT_QUATERNION_TOLERANCE:
