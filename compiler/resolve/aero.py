@@ -28,6 +28,10 @@ REFERENCES = ("quarter_chord", "leading_edge")
 DEFAULT_LIFT_SLOPE = 2.0 * math.pi
 DEFAULT_STATIONS = 40
 MAX_STATIONS = 1000
+# The reference geometry of an element's coefficients (all three or none): property, unit kind, meaning.
+REFERENCE_GEOMETRY = (("reference_area", "area", "the reference area S of the coefficients"),
+                      ("reference_span", "length", "the reference span b of the rolling and yawing moments"),
+                      ("reference_chord", "length", "the reference chord c of the pitching moment"))
 
 
 def aero(ctx: Context, entry, decl: syntax.Declaration, index: int) -> tuple[model.Frame, model.Aero] | None:
@@ -59,9 +63,7 @@ def aero(ctx: Context, entry, decl: syntax.Declaration, index: int) -> tuple[mod
         ok = ok and word is not None
         wake = word.text if word else wake
     reference = []
-    for key, kind, what in (("reference_area", "area", "the reference area S of the coefficients"),
-                            ("reference_span", "length", "the reference span b of the rolling and yawing moments"),
-                            ("reference_chord", "length", "the reference chord c of the pitching moment")):
+    for key, kind, what in REFERENCE_GEOMETRY:
         if key in props:
             value = ctx.scalar(props[key], kind, what)
             if value is not None and not value > 0:
@@ -69,9 +71,9 @@ def aero(ctx: Context, entry, decl: syntax.Declaration, index: int) -> tuple[mod
                 value = None
             ok = ok and value is not None
             reference.append(value)
-    given = [key for key in ("reference_area", "reference_span", "reference_chord") if key in props]
+    given = [key for key, _, _ in REFERENCE_GEOMETRY if key in props]
     if given and len(given) < 3:
-        missing = [key for key in ("reference_area", "reference_span", "reference_chord") if key not in props]
+        missing = [key for key, _, _ in REFERENCE_GEOMETRY if key not in props]
         sink.error("E340", f"aero element '{name}' gives {', '.join(given)} but not {', '.join(missing)}: coefficients need all three",
                    props[given[0]].name.span)
         ok = False
