@@ -79,6 +79,11 @@ def twist(top: str, frame: str) -> str:
     return f"twist_{top}_{frame}"
 
 
+def ned_velocity(frame: str) -> str:
+    """The base of the member holding a frame's velocity in its north, east, down axes (velocity wgs84_rates)."""
+    return f"v_ned_{frame}"
+
+
 def motion_constant(which: str, frame: str) -> str:
     """The base of the member holding a frame's constant velocity or angular velocity."""
     return f"{which}_{frame}"

@@ -74,6 +74,14 @@ class InputPlanning:
                         statements.append(_stored(R.expr, f"{kind}.to_rotation", Call("normalized", (orientation,))))
                     else:
                         statements.append(_stored(R.expr, f"{kind}.to_rotation", orientation))
+                if frame.velocity is not None and frame.velocity.kind == "wgs84_rates":
+                    # Its velocity in its NED axes, once per step: the twists and the transport rate read it.
+                    v = self._member(edges, VEC3, naming.ned_velocity(name), f"velocity of O_{name} relative to {parent}, "
+                                     "in its north, east, down axes, from the rates of its latitude, longitude and height")
+                    position = Input((name, "position"))
+                    statements.append(_stored(v, "ned_velocity_from_geodetic_rates", Field(position, "latitude"),
+                                              Field(position, "height"), Input((name, "velocity"))))
+                    self.ned_velocities[name] = v
                 self.edge_poses[name] = _Pose(R, p)
                 updates.append(EdgeUpdate(name, tuple(statements)))
             for which, unit, what in (("velocity", "m/s", f"of O_{name}"), ("angular_velocity", "rad/s", f"of {name}")):

@@ -85,6 +85,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
         self.reads: dict[str, list[str]] = {}  # a part's member name: the members of its inputs
         self.positions = {f.name: k for k, f in enumerate(self._tree_order())}
         self.query_positions = {q.name: k for k, q in enumerate(world.queries)}
+        self.ned_velocities: dict[str, Member] = {}  # a 'velocity wgs84_rates' frame's velocity in its NED axes
         self.wind_members: dict[str, Member] = {}  # each wind field's member (its binding's), for its readers
 
     def run(self) -> Plan:

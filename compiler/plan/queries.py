@@ -284,15 +284,16 @@ def _coefficients_query(world: model.Model, query: model.Query, line: Member) ->
 
 
 # The columns of a coefficients query: (column, field of worldc::aero::Coefficients, unit, meaning).
-_COEFFICIENTS = (("CL", "lift", "1", "lift coefficient, normal to the airspeed in the x-z plane"),
-                 ("CD", "drag", "1", "drag coefficient (induced), against the airspeed"),
-                 ("CY", "side", "1", "side-force coefficient"),
-                 ("Cl", "roll", "1", "rolling-moment coefficient, about x, over q S b"),
-                 ("Cm", "pitch", "1", "pitching-moment coefficient, about y, over q S c"),
-                 ("Cn", "yaw", "1", "yawing-moment coefficient, about z, over q S b"),
-                 ("alpha", "alpha", "rad", "angle of attack of the mean flow"),
-                 ("beta", "beta", "rad", "sideslip angle of the mean flow"),
-                 ("q", "dynamic_pressure", "Pa", "dynamic pressure of the mean flow"))
+_UNITLESS, _RAD = SI_UNIT["dimensionless"], SI_UNIT["angle"]
+_COEFFICIENTS = (("CL", "lift", _UNITLESS, "lift coefficient, normal to the airspeed in the x-z plane"),
+                 ("CD", "drag", _UNITLESS, "drag coefficient (induced), against the airspeed"),
+                 ("CY", "side", _UNITLESS, "side-force coefficient"),
+                 ("Cl", "roll", _UNITLESS, "rolling-moment coefficient, about x, over q S b"),
+                 ("Cm", "pitch", _UNITLESS, "pitching-moment coefficient, about y, over q S c"),
+                 ("Cn", "yaw", _UNITLESS, "yawing-moment coefficient, about z, over q S b"),
+                 ("alpha", "alpha", _RAD, "angle of attack of the mean flow"),
+                 ("beta", "beta", _RAD, "sideslip angle of the mean flow"),
+                 ("q", "dynamic_pressure", "Pa", "dynamic pressure of the mean flow"))  # no pressure constants: no unit kind
 
 
 def _reuse_note(part: _Part | None, kind: str, reference: str, subject: str) -> str:

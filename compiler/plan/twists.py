@@ -46,10 +46,8 @@ class TwistPlanning:
         motion = frame.motion(which)
         if motion.kind == "from":
             return self._motion_vector_in(self.frames[motion.source], which, axes)
-        if motion.kind == "wgs84_rates":
-            position = (frame.name, "position")
-            ned = Call("ned_velocity_from_geodetic_rates", (Input((*position, "latitude")), Input((*position, "height")),
-                                                            Input((frame.name, which))))
+        if motion.kind == "wgs84_rates":  # the member its edge update writes (plan/inputs.py)
+            ned = self.ned_velocities[frame.name]
             return _rotated(self._rotation(axes, frame.name), ned) if axes != frame.name else ned
         if motion.kind == "input":
             value = Call("to_vec3", (Input((frame.name, which)),))

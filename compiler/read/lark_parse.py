@@ -13,6 +13,7 @@ import lark
 from lark.indenter import DedentError, Indenter
 
 from . import syntax
+from .quick_parse import TAB_LENGTH
 from ..diagnostics import Sink, Source, Span
 
 GRAMMAR = Path(__file__).resolve().parents[2] / "dsl" / "world.lark"
@@ -39,7 +40,7 @@ class _WorldIndenter(Indenter):
     CLOSE_PAREN_types = ["RPAR"]
     INDENT_type = "_INDENT"
     DEDENT_type = "_DEDENT"
-    tab_len = 8
+    tab_len = TAB_LENGTH
 
 
 @functools.lru_cache(maxsize=1)

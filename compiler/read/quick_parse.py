@@ -16,7 +16,7 @@ from pathlib import Path
 from . import syntax
 from ..diagnostics import Span
 
-_TAB_LENGTH = 8  # as lark_parse._WorldIndenter.tab_len
+TAB_LENGTH = 8  # the columns of a tab in an indentation (lark_parse's indenter takes it from here)
 
 
 def _terminal(grammar: str, name: str) -> str:
@@ -62,7 +62,7 @@ def _tokens(text: str) -> list[tuple] | None:
             if depth == 0:
                 append(("nl", newline, line, start - line_start + 1))
                 indent_text = newline[last + 1:]
-                indent = indent_text.count(" ") + indent_text.count("\t") * _TAB_LENGTH
+                indent = indent_text.count(" ") + indent_text.count("\t") * TAB_LENGTH
                 if indent > levels[-1]:
                     levels.append(indent)
                     append(("indent", indent_text, line, 0))

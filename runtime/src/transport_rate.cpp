@@ -22,4 +22,8 @@ Vec3 ned_velocity_from_geodetic_rates(double latitude, double height, const Geod
               -rates.height_rate);
 }
 
+void ned_velocity_from_geodetic_rates(double latitude, double height, const GeodeticRates& rates, Vec3& v_ned) {
+  v_ned = ned_velocity_from_geodetic_rates(latitude, height, rates);
+}
+
 }  // namespace worldc

@@ -23,11 +23,11 @@ TEST(Coefficients, RecoverLiftDragSideForceAndMoments) {
     for (double beta = -0.2; beta <= 0.21; beta += 0.1) {
       // Wind axes in body axes: R_body_wind = Ry(alpha) Rz(-beta) (x_w along the velocity).
       const Eigen::Matrix3d R = (Eigen::AngleAxisd(-alpha, Vec3::UnitY()) * Eigen::AngleAxisd(beta, Vec3::UnitZ())).matrix();
-      const Vec3 x_w = R.col(0);
+      // Its columns: x_w along V, y_w the side-force axis, z_w (normal to V in the body x-z plane) the
+      // negative lift axis.
+      const Vec3 x_w = R.col(0), y_w = R.col(1), z_w = R.col(2);
       ASSERT_NEAR(x_w.x(), std::cos(alpha) * std::cos(beta), 1e-15);
-      // Stability-axes lift (normal to V in the body x-z plane), drag against V, side force.
-      const Vec3 z_w = Vec3(-std::sin(alpha), 0.0, std::cos(alpha));
-      const Vec3 y_w = z_w.cross(x_w);
+      ASSERT_NEAR(z_w.y(), 0.0, 1e-15);
       const double CL = 0.8, CD = 0.04, CY = -0.02;
       worldc::Wrench w;
       w.force = q * area * (-CL * z_w - CD * x_w + CY * y_w);

@@ -60,6 +60,8 @@ Vec3 transport_rate(double latitude, double height, double v_north, double v_eas
 /// \param height   height h above the ellipsoid [m]
 /// \param rates    phi' and lambda' [rad/s], h' [m/s]
 Vec3 ned_velocity_from_geodetic_rates(double latitude, double height, const GeodeticRates& rates);
+/// The same, written into v_ned (the in-place form that generated code stores in a member).
+void ned_velocity_from_geodetic_rates(double latitude, double height, const GeodeticRates& rates, Vec3& v_ned);
 
 }  // namespace worldc
 
