@@ -31,9 +31,6 @@ endfunction()
 # ("" or "wind/") compiles on its own, twice (its include guard), as C++98 with the strict flags, as
 # generated code includes them; SOURCES add units that include them together. Built, never run.
 function(worldc_add_header_check target folder)
-  if(WORLDC_SANITIZE)  # compiled, never run: nothing for the sanitizers; the plain build checks them
-    return()
-  endif()
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/include/worldc/${folder}*.hpp)
   set(sources)
   foreach(header ${headers})
@@ -53,6 +50,9 @@ function(worldc_add_header_check target folder)
   add_library(${target} OBJECT ${ARGN} ${sources})
   target_link_libraries(${target} PRIVATE worldc_runtime)
   target_compile_options(${target} PRIVATE -std=c++98 ${WORLDC_STRICT_FLAGS})
+  if(WORLDC_SANITIZE)  # compiled, never linked or run: the sanitizers' instrumentation only costs time
+    target_compile_options(${target} PRIVATE -fno-sanitize=all)
+  endif()
 endfunction()
 
 add_subdirectory(runtime)

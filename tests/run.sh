@@ -1,13 +1,16 @@
 #!/bin/sh
 # Every test of worldc, on a fresh Debian 12 or a developer's machine: installs what is missing, then
-# runs the compiler tests (pytest), then the C++ tests (ctest) twice: plainly and under AddressSanitizer
-# and UndefinedBehaviorSanitizer. Build folders: build/tests and build/sanitize (ignored by git).
+# runs the compiler tests (pytest) and the fuzz sample while the C++ tests build, under AddressSanitizer
+# and UndefinedBehaviorSanitizer, then runs those (ctest). Build folder: build/sanitize (ignored by git).
 #
 #   tests/run.sh           every test
 #   tests/run.sh --quick   everyday work, on a machine that ran tests/run.sh once: the compiler tests
-#                          that compile no C++ (those are the slow ones), then the plain C++ build
-#                          (make rebuilds only what changed) and its tests. Where the time goes:
-#                          docs/test-time.md.
+#                          that run no C++ compiler (those are the slow ones), the C++ build (make
+#                          rebuilds only what changed) and its tests; no package install, no fuzz.
+#
+# One C++ build, every target under the sanitizers: the same tests as a plain build, and they find more
+# (optimised code is tested too: worldc run, which the compiler tests run, compiles at -O2). At -Og: half
+# the compile time of -O1, and the tests run as fast. Where the time goes: docs/test-time.md.
 set -eu
 cd "$(dirname "$0")/.."
 case "${1:-}" in
@@ -16,39 +19,37 @@ case "${1:-}" in
   *) echo "usage: tests/run.sh [--quick]" >&2; exit 2 ;;
 esac
 jobs=$(nproc 2>/dev/null || echo 2)
+$quick || .ci/setup-debian --tests
+
+mkdir -p build
+log=build/sanitize.log
+cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Release -DWORLDC_SANITIZE=address,undefined \
+  -DCMAKE_CXX_FLAGS_RELEASE=-Og >"$log" 2>&1 || { cat "$log"; exit 1; }
+# The build runs at low priority in the background while pytest, which keeps one core busy, runs in
+# the foreground; its output goes to the log, shown if it fails.
+nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 &
+build=$!
+
+failed=""
 if $quick; then
-  # The compiler tests that run g++ (worldc run, strict C++98 compiles); the full run has them.
-  set -- -k "not (test_aero.py or test_run.py or test_typed_frames.py or test_split_code_computes \
-or test_no_heap_allocation_per_step or test_a_body_wind or test_relative_wind or test_cs25_gust \
-or strict_cxx98 or ten_thousand_deep or test_minimal_worlds.py or test_reserved_names.py \
-or test_defects_validation.py or deep_twist_chain)"
-  variants=tests
+  # Leaves out the compiler tests that run a C++ compiler (marked `compiles`, tests/compiler/conftest.py).
+  echo "== compiler tests that compile no C++ (pytest), while the C++ tests build"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
 else
-  .ci/setup-debian --tests
-  set --
-  variants="tests sanitize"
-fi
-
-echo "== compiler tests (pytest)"
-/usr/bin/python3 -m pytest -q -p no:cacheprovider "$@" tests/compiler
-if ! $quick; then
+  echo "== compiler tests (pytest), while the C++ tests build"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/compiler || failed="$failed pytest"
   echo "== fuzz sample (docs/reliability.md)"
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/fuzz
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/fuzz || failed="$failed fuzz"
 fi
 
-# Release without debug information builds fastest. The sanitizer build runs at -Og (half the compile
-# time of -O1, the tests run as fast) and leaves out the examples (the demo program is not a test; the
-# tests build their own copies of the example worlds) and the C++98 header checks (compiled, never
-# run: the plain build has them).
-for variant in $variants; do
-  if [ "$variant" = sanitize ]; then
-    extra="-DWORLDC_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELEASE=-Og -DWORLDC_BUILD_EXAMPLES=OFF"
-  else
-    extra=""
-  fi
-  echo "== C++ tests ($variant)"
-  # shellcheck disable=SC2086
-  cmake -S . -B "build/$variant" -DCMAKE_BUILD_TYPE=Release $extra >/dev/null
-  cmake --build "build/$variant" -j "$jobs" >/dev/null
-  ctest --test-dir "build/$variant" --output-on-failure -j "$jobs"
-done
+echo "== C++ tests (sanitizers)"
+if wait "$build"; then
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" || failed="$failed ctest"
+else
+  tail -n 60 "$log"
+  failed="$failed C++-build"
+fi
+if [ -n "$failed" ]; then
+  echo "FAILED:$failed" >&2
+  exit 1
+fi

@@ -8,6 +8,7 @@ file and moved into place only when the whole run succeeded: bad input changes n
 
 from __future__ import annotations
 
+import concurrent.futures
 import hashlib
 import os
 import shutil
@@ -93,15 +94,16 @@ def runtime_archive() -> Path:
     _say(f"compiling the worldc runtime library (first run of this version; cached in {folder})...")
 
     def build(work: Path) -> None:
-        objects = []
-        for source in (p for p in files if p.suffix == ".cpp"):
-            target = work / (source.stem + ".o")
-            _run_compiler(_compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include(), "-c", str(source), "-o", str(target)])
-            objects.append(str(target))
         ar = shutil.which("ar")
         if ar is None:
             raise EnvironmentFailure("'ar' not found (install Debian's binutils)")
-        _run_compiler([ar, "rcs", str(work / "libworldc_runtime.a"), *objects])
+        commands = [_compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include(),
+                                          "-c", str(source), "-o", str(work / (source.stem + ".o"))]
+                    for source in files if source.suffix == ".cpp"]
+        # One compiler per core: the sources are independent (list() re-raises the first failure).
+        with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            list(pool.map(_run_compiler, commands))
+        _run_compiler([ar, "rcs", str(work / "libworldc_runtime.a"), *(command[-1] for command in commands)])
 
     _atomic_folder(folder, build)
     return archive

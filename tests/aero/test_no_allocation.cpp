@@ -1,7 +1,7 @@
 // No heap allocation in LiftingLine::solve, step (both influences), realign and reshape, with one to three
 // surfaces (up to 120 strips).  tests/support/counting_new counts both operator new (the runtime's
 // std::vector, and anything else in C++) and malloc & co., which Eigen's dynamic matrices and their
-// temporaries use (not under a sanitizer, whose runtime owns malloc: there only operator new).
+// temporaries use.
 // Inputs are prepared before each counted window, and no GoogleTest macro runs inside one.
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ TEST(AeroAllocationCounter, SeesOperatorNewAndEigen) {
     escape(m.data());
   });
   EXPECT_EQ(e.news, 0u);  // why operator new alone is not enough
-  if (!counting_new::counts_malloc()) GTEST_SKIP() << "malloc is not counted under a sanitizer";
+  ASSERT_TRUE(counting_new::counts_malloc()) << "malloc is not counted here: the no-allocation tests see only operator new";
   EXPECT_GE(e.mallocs, 1u);
   EXPECT_GE(v.mallocs, 1u);  // operator new forwards to malloc
 }

@@ -21,6 +21,51 @@ WORLDC = str(ROOT / "worldc")
 CXX98 = ["g++", "-std=c++98", "-pedantic", "-Wall", "-Wextra", "-Werror", "-I", str(ROOT / "runtime" / "include"), "-isystem", "/usr/include/eigen3"]
 
 
+# The `compiles` marker: a test that runs a C++ compiler (g++, clang++, or `worldc run`, which compiles
+# on a cache miss). tests/run.sh --quick leaves them out (-m "not compiles"). A test using the `cache`
+# fixture is marked by that; any other marks itself, and a test that runs a compiler unmarked fails, so
+# the quick selection cannot drift.
+COMPILERS = frozenset({"g++", "clang++", "c++", "gcc", "cc", "clang"})
+_compilers_seen: list[str] = []
+_original_popen = subprocess.Popen
+
+
+class _WatchedPopen(_original_popen):
+    """subprocess.Popen that notes each compiler or `worldc run` it starts."""
+
+    def __init__(self, args, *rest, **options):
+        argv = [args] if isinstance(args, (str, bytes, os.PathLike)) else list(args)
+        first = Path(os.fsdecode(argv[0])).name if argv else ""
+        if first in COMPILERS or (os.fsdecode(argv[0]) == WORLDC and argv[1:2] == ["run"]):
+            _compilers_seen.append(" ".join(os.fsdecode(a) for a in argv[:2]))
+        super().__init__(args, *rest, **options)
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "compiles: runs a C++ compiler; tests/run.sh --quick leaves it out")
+    subprocess.Popen = _WatchedPopen
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        if "cache" in item.fixturenames:
+            item.add_marker(pytest.mark.compiles)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_setup(item):
+    _compilers_seen.clear()
+    yield
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_call(item):
+    yield
+    if _compilers_seen and item.get_closest_marker("compiles") is None:
+        raise AssertionError(f"this test runs a compiler ({_compilers_seen[0]}) but is not marked "
+                             "@pytest.mark.compiles: tests/run.sh --quick would run it")
+
+
 def run_cli(*args: str) -> tuple[int, str, str]:
     """worldc in this process: (exit code, stdout, stderr). SystemExit from argparse is an exit code."""
     out, err = io.StringIO(), io.StringIO()

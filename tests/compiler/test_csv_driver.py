@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
 """
 
 
+pytestmark = pytest.mark.compiles  # every test runs the programs its module fixture compiles
+
+
 @pytest.fixture(scope="module")
 def programs(tmp_path_factory):
     folder = tmp_path_factory.mktemp("csv_driver")

@@ -116,6 +116,7 @@ def _link_folder(folder) -> subprocess.CompletedProcess:
     return subprocess.run(["ld", "-r", *objects, "-o", str(folder.parent / "all.o")], capture_output=True, text=True)
 
 
+@pytest.mark.compiles
 def test_defect9_fewer_sources_remove_the_stale_sources(tmp_path):
     world = tmp_path / "tiny.world"
     world.write_text(TINY)

@@ -325,6 +325,7 @@ def test_sources_in_digits_of_other_scripts_is_usage_error(tmp_path, count):
     assert len(done.stderr) < 1000
 
 
+@pytest.mark.compiles
 def test_driver_of_600_queries_compiles_with_clang_pedantic(tmp_path):
     """With about 500 queries the output header of run's driver was one string literal of more than 65,536
     characters, which clang -pedantic refuses (-Woverlength-strings; g++ accepts it)."""

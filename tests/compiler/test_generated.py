@@ -67,6 +67,7 @@ def test_rebuild_leaves_unchanged_files_untouched(example, tmp_path):
     assert stamps == {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()}
 
 
+@pytest.mark.compiles
 def test_generated_compiles_as_strict_cxx98(example, tmp_path):
     folder = ROOT / "generated" / example.stem
     for source in sorted(folder.glob("*.cpp")):

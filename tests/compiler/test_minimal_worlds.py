@@ -209,6 +209,7 @@ def _syntax_check(batch: tuple[Path, list[Path]]) -> tuple[int, str]:
     return result.returncode, result.stderr
 
 
+@pytest.mark.compiles
 def test_each_minimal_world_compiles_alone(built, tmp_path):
     """g++ -std=c++98 -pedantic -Wall -Wextra -Werror -fsyntax-only over every minimal world. Worlds that
     include the same headers share a translation unit: none of them can then see a declaration that
@@ -223,6 +224,7 @@ def test_each_minimal_world_compiles_alone(built, tmp_path):
     assert all(code == 0 for code, _ in results), errors[:20000]
 
 
+@pytest.mark.compiles
 def test_a_minimal_world_compiles_fully(built, tmp_path):
     """The vortex pair given by mass, airspeed and density (the defect's world) compiled to objects, with
     a main that constructs the world and synchronizes it (-O2, so that the optimizer's warnings run)."""

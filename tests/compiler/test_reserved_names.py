@@ -37,6 +37,7 @@ def real_macros() -> dict[tuple, set[str]]:
     return {c: make_reserved_names.macros(*c, unit) for c in make_reserved_names.configurations()}
 
 
+@pytest.mark.compiles
 def test_the_table_holds_every_macro_of_the_real_headers(real_macros):
     for configuration, names in real_macros.items():
         usable = {n for n in names if resolve.IDENTIFIER.match(n) and "__" not in n}
@@ -47,6 +48,7 @@ def test_the_table_holds_every_macro_of_the_real_headers(real_macros):
     assert any(name in MACROS for name in ("linux", "unix")), "the gnu++98 predefined macros"
 
 
+@pytest.mark.compiles
 def test_the_generated_members_cannot_be_macros(real_macros):
     """The members the generated code makes of names end in '_' (p_A_B_, wind_W_): no macro does."""
     every = set().union(*real_macros.values())
@@ -129,6 +131,7 @@ def _accepted(name: str) -> bool:
     return name not in RESERVED_WORDS
 
 
+@pytest.mark.compiles
 def test_names_near_the_boundary_compile_with_gcc_and_clang(tmp_path):
     """Every accepted name next to a macro, and every identifier of the generated examples, used as a
     frame name (with an input, so that it names an Inputs member and struct) in one world and as a query
@@ -164,6 +167,7 @@ def test_names_near_the_boundary_compile_with_gcc_and_clang(tmp_path):
 GLOBAL_LISTED = ("sin", "FILE", "abs", "div_t", "size_t", "printf", "exit", "tm")
 
 
+@pytest.mark.compiles
 def test_the_table_holds_every_global_name_of_the_real_headers():
     """The probe of the real compilers finds no global name that the committed table misses."""
     from compiler.naming import RESERVED_WORDS
@@ -217,6 +221,7 @@ def _near_world_names() -> list[str]:
     return sorted(n for n in candidates if _accepted(n) and n not in GLOBALS)
 
 
+@pytest.mark.compiles
 def test_world_names_near_the_global_names_compile_with_gcc_and_clang(tmp_path):
     """Accepted world names next to global ones (`Sin`, `sin1`, `file`, `Split`) build; their sources, with
     the driver of `worldc run`, compile with g++ and clang++ under -std=c++98 and -std=gnu++98."""
@@ -240,6 +245,7 @@ def test_world_names_near_the_global_names_compile_with_gcc_and_clang(tmp_path):
     assert not failures, "\n".join(failures)
 
 
+@pytest.mark.compiles
 def test_typeof_is_refused(tmp_path):
     """`typeof` is a keyword of g++ and clang++ under -std=gnu++98: `struct typeof {}` does not compile."""
     assert _check(tmp_path, "typeof", "world w\n\nframe typeof : RootFrame\n")[0][:3] == (3, 7, "E206")
@@ -267,6 +273,7 @@ def test_a_query_named_like_a_generated_identifier_is_refused(tmp_path):
     assert typed == [(7, 7, "E206", "'grid' cannot name a query: 'grid_type', its type, is also what the generated code makes of wind field 'type'")]
 
 
+@pytest.mark.compiles
 @pytest.mark.parametrize("example", ("refueling", "uav_camera"))
 def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_path, example):
     """Every identifier of an example's generated code and driver (its aero factories, grid data, members,

@@ -47,6 +47,7 @@ def _compile(tmp_path, define: str | None) -> subprocess.CompletedProcess:
     return subprocess.run(CXX98 + ["-I", str(HEADER), "-fsyntax-only", *flags, str(source)], capture_output=True, text=True)
 
 
+@pytest.mark.compiles
 def test_correct_frames_compile(tmp_path):
     done = _compile(tmp_path, None)
     assert done.returncode == 0, done.stderr
@@ -59,6 +60,7 @@ def test_correct_frames_compile(tmp_path):
     ("MISTAKE_QUERY_BEFORE_SYNC", "probe_in_drogue"),
     ("MISTAKE_VIEW", "View::View()"),
 ])
+@pytest.mark.compiles
 def test_frame_mix_ups_do_not_compile(tmp_path, mistake, symptom):
     done = _compile(tmp_path, mistake)
     assert done.returncode != 0

@@ -11,6 +11,7 @@ import subprocess
 import numpy as np
 import pytest
 
+from compiler.cli import runner
 from conftest import CXX98, ROOT, run_cli, run_worldc
 
 WORLD = """world windy
@@ -177,10 +178,12 @@ int main()
 """
 
 
-def test_no_heap_allocation_per_step(world, tmp_path):
+def test_no_heap_allocation_per_step(world, tmp_path, cache, monkeypatch):
     assert run_cli("build", str(world), "-o", str(tmp_path))[0] == 0
     (tmp_path / "main.cpp").write_text(ALLOCATIONS)
-    sources = [str(tmp_path / "main.cpp"), str(tmp_path / "windy.cpp")] + [str(p) for p in sorted((ROOT / "runtime" / "src").glob("*.cpp"))]
+    monkeypatch.setenv("XDG_CACHE_HOME", cache["XDG_CACHE_HOME"])
+    archive = runner.runtime_archive()  # worldc run's, compiled once per session; main.cpp's operator new replaces its too
+    sources = [str(tmp_path / "main.cpp"), str(tmp_path / "windy.cpp"), str(archive)]
     done = subprocess.run(CXX98 + ["-O1", "-Wno-mismatched-new-delete", "-I", str(tmp_path), *sources, "-o", str(tmp_path / "a.out")], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     before, during, _ = subprocess.run([str(tmp_path / "a.out")], capture_output=True, text=True, check=True).stdout.split()

@@ -9,6 +9,7 @@ import re
 import string
 import subprocess
 
+import pytest
 from hypothesis import Phase, given, settings, strategies as st
 
 from conftest import CXX98, EXAMPLES
@@ -287,6 +288,7 @@ def test_generated_code_of_every_example_fits_in_100_columns_once_wrapped(monkey
         assert text.endswith("\n") and wrap_cpp(text).endswith("\n") and "  \n" not in wrap_cpp(text), name
 
 
+@pytest.mark.compiles
 def test_wrapped_refueling_still_compiles_as_strict_cxx98(tmp_path):
     """One syntax-only compile (about 2 s): the wrapped layout is still valid C++98."""
     _, plan = pipeline.plan_world(str(next(p for p in EXAMPLES if p.stem == "refueling")))

@@ -229,7 +229,7 @@ TEST(NoAllocation, StepsAndQueriesOfBothWorlds) {
   std::printf(
       "[ heap     ] %d steps of both worlds (%d rejected): %lu allocations, %lu deallocations, %lu mallocs%s\n",
       steps, rejected, counts.allocations, counts.deallocations, counts.mallocs,
-      counting_new::counts_malloc() ? "" : " (not counted under a sanitizer)");
+      counting_new::counts_malloc() ? "" : " (malloc not counted here)");
 }
 
 }  // namespace

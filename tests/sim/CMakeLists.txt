@@ -25,14 +25,18 @@ add_test(NAME sim.refueling_command_line
 set_tests_properties(sim.refueling_default_run sim.refueling_command_line PROPERTIES TIMEOUT 120)
 
 # No heap allocation per step: the number of heap calls of a run (counted by count_malloc, loaded with
-# LD_PRELOAD) does not depend on its number of steps. Not under the sanitizers, which replace malloc.
-if(NOT WORLDC_SANITIZE)
-  add_library(sim_count_malloc MODULE count_malloc.cpp)
-  set_target_properties(sim_count_malloc PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-  target_compile_options(sim_count_malloc PRIVATE -Wall -Wextra -Werror)
-  target_link_libraries(sim_count_malloc PRIVATE ${CMAKE_DL_LIBS})
-  add_test(NAME sim.refueling_no_heap_per_step
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py heap $<TARGET_FILE:sim_refueling>
-            $<TARGET_FILE:sim_count_malloc>)
-  set_tests_properties(sim.refueling_no_heap_per_step PROPERTIES TIMEOUT 60)
+# LD_PRELOAD) does not depend on its number of steps. Under AddressSanitizer its library must be loaded
+# first, and count_malloc counts through its allocator's hook.
+add_library(sim_count_malloc MODULE count_malloc.cpp)
+set_target_properties(sim_count_malloc PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(sim_count_malloc PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(sim_count_malloc PRIVATE ${CMAKE_DL_LIBS})
+set(preload $<TARGET_FILE:sim_count_malloc>)
+if(WORLDC_SANITIZE MATCHES "address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_library OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(preload "${asan_library}:${preload}")
 endif()
+add_test(NAME sim.refueling_no_heap_per_step
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py heap $<TARGET_FILE:sim_refueling> ${preload})
+set_tests_properties(sim.refueling_no_heap_per_step PROPERTIES TIMEOUT 60)

@@ -351,14 +351,14 @@ def check_command_line(sim: str, scenario: str) -> None:
         check(summary.get("steps") == "51" and summary.get("contact_reached") == "0", "0.5 s at 0.01 s: 51 steps, no contact")
 
 
-def check_heap(sim: str, counter: str) -> None:
+def check_heap(sim: str, preload: str) -> None:
     """The same number of heap calls for runs of 101 and 2001 steps: none per step."""
     counts = {}
     with tempfile.TemporaryDirectory(prefix="refueling_sim_") as tmp:
         for duration in ("1", "20"):
             done = subprocess.run([sim, "--output", str(Path(tmp) / duration), "--duration", duration,
                                    "--contact_tolerance", "0.001", "--progress", "0"],
-                                  capture_output=True, text=True, timeout=100, env={"LD_PRELOAD": counter})
+                                  capture_output=True, text=True, timeout=100, env={"LD_PRELOAD": preload})
             found = read_key_values(done.stderr).get("heap_calls")
             check(done.returncode == 0 and found is not None, f"{duration} s: exit {done.returncode}, {done.stderr.strip()}")
             steps = read_key_values((Path(tmp) / duration / "summary.txt").read_text()).get("steps")

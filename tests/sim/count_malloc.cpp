@@ -1,7 +1,11 @@
 // A heap-call counter for the simulation's no-allocation-per-step test (check_sim.py heap): loaded with
-// LD_PRELOAD, it counts the calls of malloc, calloc and realloc (operator new goes through malloc) and
-// writes "heap_calls = N" to stderr at exit. dlsym may itself call calloc before the real functions
-// are known: those calls are served from a small static pool, which free ignores.
+// LD_PRELOAD, it counts heap allocations and writes "heap_calls = N" to stderr at exit.
+//
+// Plainly, it replaces malloc, calloc and realloc (operator new goes through malloc). dlsym may itself
+// call calloc before the real functions are known: those calls are served from a small static pool,
+// which free ignores. Under AddressSanitizer, whose allocator must stay the one in use (and whose
+// library must come first in LD_PRELOAD), it counts through the allocator's hook instead, which sees
+// every allocation: malloc, calloc, realloc and operator new.
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -12,6 +16,40 @@
 namespace {
 
 unsigned long calls = 0;
+
+void report()
+{
+    char text[64];
+    const int n = std::snprintf(text, sizeof(text), "heap_calls = %lu\n", calls);
+    if (n > 0 && write(2, text, static_cast<std::size_t>(n)) < 0) {
+        return;
+    }
+}
+
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+
+// AddressSanitizer's interface (<sanitizer/allocator_interface.h>, which Debian's GCC 12 does not ship).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+
+namespace {
+
+void count_allocation(const volatile void*, std::size_t) { ++calls; }
+void ignore_free(const volatile void*) {}
+
+struct Counter {
+    Counter() { __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free); }
+    ~Counter() { report(); }
+} counter;
+
+}  // namespace
+
+#else
+
+namespace {
+
 void* (*real_malloc)(std::size_t) = 0;
 void* (*real_realloc)(void*, std::size_t) = 0;
 void (*real_free)(void*) = 0;
@@ -33,15 +71,8 @@ void resolve()
 }
 
 struct Report {
-    ~Report()
-    {
-        char text[64];
-        const int n = std::snprintf(text, sizeof(text), "heap_calls = %lu\n", calls);
-        if (n > 0 && write(2, text, static_cast<std::size_t>(n)) < 0) {
-            return;
-        }
-    }
-} report;
+    ~Report() { report(); }
+} at_exit;
 
 }  // namespace
 
@@ -87,3 +118,5 @@ void free(void* p)
 }
 
 }  // extern "C"
+
+#endif  // __SANITIZE_ADDRESS__

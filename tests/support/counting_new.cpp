@@ -6,10 +6,15 @@
 #include <cstdlib>
 #include <new>
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || !defined(__GLIBC__)
-#define COUNTING_NEW_MALLOC 0
-#else
+// How malloc and friends are counted: under a sanitizer, whose runtime owns malloc, through its
+// allocator's hook; with glibc, by replacing them; elsewhere not at all.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define COUNTING_NEW_MALLOC_HOOK 1
 #define COUNTING_NEW_MALLOC 1
+#elif defined(__GLIBC__)
+#define COUNTING_NEW_MALLOC 1
+#else
+#define COUNTING_NEW_MALLOC 0
 #endif
 
 namespace {
@@ -51,7 +56,17 @@ unsigned long mallocs() { return g_mallocs.load(); }
 bool counts_malloc() { return COUNTING_NEW_MALLOC != 0; }
 }  // namespace counting_new
 
-#if COUNTING_NEW_MALLOC
+#if defined(COUNTING_NEW_MALLOC_HOOK)
+// The sanitizers' interface (<sanitizer/allocator_interface.h>, which Debian's GCC 12 does not ship):
+// the hook sees every allocation of the sanitizer's allocator, malloc's and operator new's alike.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void count_malloc(const volatile void*, std::size_t) { g_mallocs.fetch_add(1, std::memory_order_relaxed); }
+void ignore_free(const volatile void*) {}
+const int g_hooked = __sanitizer_install_malloc_and_free_hooks(count_malloc, ignore_free);
+}  // namespace
+#elif COUNTING_NEW_MALLOC
 // glibc's allocator under its internal names: the replacements count, then forward.
 extern "C" {
 void* __libc_malloc(std::size_t);

@@ -1,8 +1,9 @@
 // A heap-call counter for the no-allocation tests. Linking support/counting_new.cpp into a test binary
 // replaces every replaceable global operator new and operator delete (plain, array, nothrow, sized,
-// aligned; C++17) with versions that count their calls, and (glibc, not under AddressSanitizer or
-// ThreadSanitizer, whose runtimes own malloc) malloc, calloc, realloc and the aligned variants, which
-// Eigen's dynamic matrices use instead of operator new. count_heap_calls(f) reports the calls f made.
+// aligned; C++17) with versions that count their calls, and counts the calls of malloc, calloc, realloc
+// and the aligned variants, which Eigen's dynamic matrices use instead of operator new (with glibc by
+// replacing them; under AddressSanitizer or ThreadSanitizer, whose runtimes own malloc, through their
+// allocator's hook). count_heap_calls(f) reports the calls f made.
 #ifndef WORLDC_TESTS_SUPPORT_COUNTING_NEW_HPP
 #define WORLDC_TESTS_SUPPORT_COUNTING_NEW_HPP
 
@@ -16,7 +17,7 @@ struct HeapCalls {
 unsigned long allocations();
 unsigned long deallocations();
 unsigned long mallocs();
-bool counts_malloc();  // false under a sanitizer: there only operator new and delete are counted
+bool counts_malloc();  // false where malloc cannot be counted (neither glibc nor a sanitizer)
 
 template <class F>
 HeapCalls count_heap_calls(F&& f) {
