@@ -7,7 +7,7 @@ find_package(GeographicLib REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
 # The examples' own libraries of these worlds when the examples are built (each world compiled once
-# per build), else copies of their own (the sanitizer build leaves the examples out).
+# per build), else copies of their own (a build with -DWORLDC_BUILD_EXAMPLES=OFF).
 if(TARGET refueling_world AND TARGET uav_camera_world)
   add_library(generated_refueling ALIAS refueling_world)
   add_library(generated_uav_camera ALIAS uav_camera_world)

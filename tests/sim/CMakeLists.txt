@@ -1,7 +1,7 @@
 # The refueling simulation (examples/refueling_sim.cpp, examples/README-simulation.md), on the
 # refueling world of tests/generated: the examples' refueling_sim when the examples are built (the
-# same sources on the same world library, not compiled again), else a copy built here, so that it
-# also runs under the sanitizers (whose build leaves the examples out). check_sim.py runs it with its
+# same sources on the same world library, not compiled again), else a copy built here (a build with
+# -DWORLDC_BUILD_EXAMPLES=OFF). check_sim.py runs it with its
 # defaults into a temporary folder and checks the numbers of summary.txt and history.csv and the PNGs
 # of examples/plot_refueling.py; and checks its command line.
 set(sim_sources ${PROJECT_SOURCE_DIR}/examples)
