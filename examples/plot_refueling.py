@@ -293,7 +293,7 @@ TWIST_COLORS = {"input": "#dbe9f6", "zero": "#dddddd", "transport rate": "#fde2c
 
 def twist_modes(world: Path) -> dict[str, tuple[str, str, str]]:
     """frame -> (twist parent, velocity mode, angular velocity mode), read from the .world's frame
-    declarations: 'input', 'zero', 'transport rate', or 'derived' (not declared: the frame's twist
+    declarations: 'input', 'zero', 'transport rate', 'from F', or 'derived' (not declared: the frame's twist
     follows from its parent's, the frame being fixed or its motion given by positions)."""
     modes: dict[str, tuple[str, str, str]] = {}
     current = None
@@ -327,7 +327,8 @@ def twist_modes(world: Path) -> dict[str, tuple[str, str, str]]:
         if key == "twist_parent" and rest:
             fields[key] = rest[0]
         elif key in ("velocity", "angular_velocity") and rest:
-            fields[key] = {"input": "input", "zero": "zero", "transport_rate": "transport rate"}.get(rest[0], rest[0])
+            fields[key] = ("from " + rest[1] if rest[0] == "from" and len(rest) > 1 else
+                           {"input": "input", "zero": "zero", "transport_rate": "transport rate"}.get(rest[0], rest[0]))
     close()
     return modes
 
@@ -388,6 +389,7 @@ def twist_statements(statements: list[str], modes: dict[str, tuple[str, str, str
                 s = f'"twist.{name}" [label="{label}", style=filled, fillcolor="{fill}"];'
         out.append(s)
     legend = "\\l".join(["input: given each step;  transport rate: of a carried NED frame, from its velocity;",
+                         "from F: the velocity of F, whose origin is this frame's (no input of its own);",
                          "zero: declared zero;  fixed in parent: the pose is constant, so the twist is the parent's;",
                          "derived: from the given positions.  Blue: a velocity input."]) + "\\l"
     out.append(f'"legend" [shape=plaintext, fontsize=10, label="{legend}"];')

@@ -51,9 +51,8 @@ int main()
         const worldc::Vec3 ned = worldc::rotation_from_euler321(inputs.TankerBody.orientation) * body_offset;
         inputs.ReceiverCarriedNED.position = offset(inputs.TankerCarriedNED.position, ned.x(), ned.y(), ned.z());
         inputs.ReceiverBody.orientation = inputs.TankerBody.orientation;
-        // Motion: both aircraft fly east at `speed` (the receiver closes at 1 m/s on top of it), no rotation.
-        inputs.TankerCarriedNED.velocity = worldc::cartesian(0.0, speed, 0.0);
-        inputs.ReceiverCarriedNED.velocity = worldc::cartesian(0.0, speed + 1.0, 0.0);
+        // Motion: both aircraft fly east at `speed` (the receiver closes at 1 m/s on top of it), no
+        // rotation; the carried NED frames take their bodies' velocities (velocity from).
         const worldc::Vec3 tanker_body_velocity = worldc::rotation_from_euler321(inputs.TankerBody.orientation).transpose() * worldc::Vec3(0.0, speed, 0.0);
         inputs.TankerBody.velocity = worldc::to_cartesian(tanker_body_velocity);
         inputs.ReceiverBody.velocity = worldc::to_cartesian(tanker_body_velocity * ((speed + 1.0) / speed));

@@ -179,7 +179,6 @@ std::FILE* open_output(const std::string& dir, const char* name)
 void set_tanker_inputs(const sim::TankerState& tanker, refueling::Inputs& inputs)
 {
     inputs.TankerCarriedNED.position = tanker.position;
-    inputs.TankerCarriedNED.velocity = worldc::to_cartesian(tanker.velocity_ned);
     inputs.TankerBody.orientation = tanker.attitude;
     inputs.TankerBody.velocity = worldc::to_cartesian(tanker.velocity_body);
     inputs.TankerBody.angular_velocity = worldc::to_cartesian(tanker.omega_body);
@@ -188,7 +187,6 @@ void set_tanker_inputs(const sim::TankerState& tanker, refueling::Inputs& inputs
 void set_receiver_inputs(const sim::ReceiverKinematics& receiver, refueling::Inputs& inputs)
 {
     inputs.ReceiverCarriedNED.position = receiver.position;
-    inputs.ReceiverCarriedNED.velocity = worldc::to_cartesian(receiver.velocity_ned);
     inputs.ReceiverBody.orientation = receiver.attitude;
     inputs.ReceiverBody.velocity = worldc::to_cartesian(receiver.velocity_body);
     inputs.ReceiverBody.angular_velocity = worldc::to_cartesian(receiver.omega_body);

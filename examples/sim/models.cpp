@@ -264,14 +264,13 @@ void Receiver::kinematics(const TankerState& tanker, double rate_dt, ReceiverKin
                               -pitch_rate * sr + yaw_rate * cr * cp);
     out.omega_body = R_ned_receiver.transpose() * tanker.omega_ned + omega_relative;
     out.R_tanker_body = tanker.R_ned_body.transpose() * R_ned_receiver;
-    // The world's inputs: geodetic position, velocity in the receiver's own NED axes, attitude
-    // relative to them, velocity in body axes.
+    // The world's inputs: geodetic position, attitude relative to the receiver's own NED axes,
+    // velocity in body axes.
     const Vec3 p_ecef = tanker.p_ecef + tanker.R_ecef_ned * (tanker.R_ned_body * position_);
     const Vec3 v_ecef = tanker.R_ecef_ned * v_ned;
     const Mat3 R_ecef_receiver = tanker.R_ecef_ned * R_ned_receiver;
     out.position = worldc::geodetic_from_ecef(p_ecef);
     const Mat3 R_ecef_own_ned = worldc::rotation_ecef_from_ned(out.position.latitude, out.position.longitude);
-    out.velocity_ned = R_ecef_own_ned.transpose() * v_ecef;
     out.attitude = worldc::euler321_from_rotation(R_ecef_own_ned.transpose() * R_ecef_receiver);
     out.velocity_body = R_ecef_receiver.transpose() * v_ecef;
 }

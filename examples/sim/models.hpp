@@ -163,10 +163,10 @@ private:
 };
 
 // What the world needs of the receiver at one instant: the inputs of ReceiverCarriedNED and
-// ReceiverBody, and the rotation to tanker axes.
+// ReceiverBody (the carried frame takes the body's velocity: velocity from), and the rotation to
+// tanker axes.
 struct ReceiverKinematics {
     worldc::Geodetic position;     // of O_R
-    worldc::Vec3 velocity_ned;     // V(O_R / ECEF) in the receiver's carried NED axes [m/s]
     worldc::Euler321 attitude;     // of R relative to its carried NED frame
     worldc::Vec3 velocity_body;    // V(O_R / ECEF) in R axes [m/s]
     worldc::Vec3 omega_body;       // Omega(R / ECEF) in R axes [rad/s]

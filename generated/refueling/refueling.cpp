@@ -35,14 +35,12 @@ worldc::aero::LiftingLine make_aero_ReceiverAero()
 Inputs::Inputs()
 {
     TankerCarriedNED.position = worldc::Geodetic();
-    TankerCarriedNED.velocity = worldc::Cartesian();
     TankerBody.orientation = worldc::Euler321();
     TankerBody.velocity = worldc::Cartesian();
     TankerBody.angular_velocity = worldc::Cartesian();
     Drogue.position = worldc::Cartesian();
     Drogue.velocity = worldc::Cartesian();
     ReceiverCarriedNED.position = worldc::Geodetic();
-    ReceiverCarriedNED.velocity = worldc::Cartesian();
     ReceiverBody.orientation = worldc::Euler321();
     ReceiverBody.velocity = worldc::Cartesian();
     ReceiverBody.angular_velocity = worldc::Cartesian();
@@ -456,8 +454,8 @@ void View::step(const Inputs& inputs)
             R_ECEF_TankerCarriedNED_ * worldc::transport_rate_ned(
                     inputs.TankerCarriedNED.position.latitude,
                     inputs.TankerCarriedNED.position.height,
-                    worldc::to_vec3(inputs.TankerCarriedNED.velocity)),
-            R_ECEF_TankerCarriedNED_ * worldc::to_vec3(inputs.TankerCarriedNED.velocity));
+                    R_TankerCarriedNED_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity)),
+            R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity));
     twist_ECEF_TankerBody_ = worldc::Twist(
             R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.angular_velocity),
             R_ECEF_TankerBody_ * worldc::to_vec3(inputs.TankerBody.velocity));
@@ -529,12 +527,6 @@ const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
                          "TankerCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);
     worldc::check_within(inputs.TankerCarriedNED.position.height, -1000000.0, 1000000000.0,
                          "TankerCarriedNED", "position.height", "[-1e6, 1e9] m", status);
-    worldc::check_within(inputs.TankerCarriedNED.velocity.x, -100000.0, 100000.0,
-                         "TankerCarriedNED", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerCarriedNED.velocity.y, -100000.0, 100000.0,
-                         "TankerCarriedNED", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.TankerCarriedNED.velocity.z, -100000.0, 100000.0,
-                         "TankerCarriedNED", "velocity.z", "[-1e5, 1e5] m/s", status);
     worldc::check_within(inputs.TankerBody.orientation.yaw, -1000000.0, 1000000.0, "TankerBody",
                          "orientation.yaw", "[-1e6, 1e6] rad", status);
     worldc::check_within(inputs.TankerBody.orientation.pitch, -1000000.0, 1000000.0, "TankerBody",
@@ -571,12 +563,6 @@ const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
                          "ReceiverCarriedNED", "position.longitude", "[-1e6, 1e6] rad", status);
     worldc::check_within(inputs.ReceiverCarriedNED.position.height, -1000000.0, 1000000000.0,
                          "ReceiverCarriedNED", "position.height", "[-1e6, 1e9] m", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.velocity.x, -100000.0, 100000.0,
-                         "ReceiverCarriedNED", "velocity.x", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.velocity.y, -100000.0, 100000.0,
-                         "ReceiverCarriedNED", "velocity.y", "[-1e5, 1e5] m/s", status);
-    worldc::check_within(inputs.ReceiverCarriedNED.velocity.z, -100000.0, 100000.0,
-                         "ReceiverCarriedNED", "velocity.z", "[-1e5, 1e5] m/s", status);
     worldc::check_within(inputs.ReceiverBody.orientation.yaw, -1000000.0, 1000000.0, "ReceiverBody",
                          "orientation.yaw", "[-1e6, 1e6] rad", status);
     worldc::check_within(inputs.ReceiverBody.orientation.pitch, -1000000.0, 1000000.0,

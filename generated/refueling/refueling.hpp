@@ -68,8 +68,6 @@ namespace inputs {
 struct TankerCarriedNED {
     // of O_TankerCarriedNED relative to ECEF: latitude [rad], longitude [rad], height [m]
     worldc::Geodetic position;
-    // of O_TankerCarriedNED relative to ECEF, in TankerCarriedNED axes [m/s]
-    worldc::Cartesian velocity;
 };
 struct TankerBody {
     worldc::Euler321 orientation;  // of TankerBody relative to TankerCarriedNED (euler321)
@@ -84,8 +82,6 @@ struct Drogue {
 struct ReceiverCarriedNED {
     // of O_ReceiverCarriedNED relative to ECEF: latitude [rad], longitude [rad], height [m]
     worldc::Geodetic position;
-    // of O_ReceiverCarriedNED relative to ECEF, in ReceiverCarriedNED axes [m/s]
-    worldc::Cartesian velocity;
 };
 struct ReceiverBody {
     worldc::Euler321 orientation;  // of ReceiverBody relative to ReceiverCarriedNED (euler321)

@@ -39,12 +39,11 @@ struct RefuelingCase {
   double receiver_lat_deg, receiver_lon_deg, receiver_h;
   double receiver_yaw, receiver_pitch, receiver_roll;
   double hdu_x, hdu_y, hdu_z;  // m, the point of hdu_point_wgs84 in ReceiverHDU coordinates
-  double tanker_v_ned[3];      // m/s, TankerCarriedNED velocity relative to ECEF, NED axes
-  double tanker_v_body[3];     // m/s, TankerBody velocity relative to ECEF, body axes
+  double tanker_v_body[3];     // m/s, TankerBody velocity relative to ECEF, body axes (and
+                               // TankerCarriedNED's: velocity from TankerBody)
   double tanker_w_body[3];     // rad/s, TankerBody angular velocity relative to ECEF, body axes
   double drogue_v[3];          // m/s, Drogue velocity relative to HoseExit, HoseExit axes
-  double receiver_v_ned[3];    // as the tanker's
-  double receiver_v_body[3];
+  double receiver_v_body[3];   // as the tanker's
   double receiver_w_body[3];
   double probe_force[3];   // N, probe_load's wrench at O_ProbeTip in ProbeTip axes
   double probe_moment[3];  // N m
@@ -63,12 +62,10 @@ struct RefuelingCase {
     auto v3 = [&](const char* name, const double* v) {
       s << " " << name << " (" << v[0] << ", " << v[1] << ", " << v[2] << ")";
     };
-    v3("tanker v_ned", tanker_v_ned);
-    v3("v_body", tanker_v_body);
+    v3("tanker v_body", tanker_v_body);
     v3("w_body", tanker_w_body);
     v3("drogue v", drogue_v);
-    v3("receiver v_ned", receiver_v_ned);
-    v3("v_body", receiver_v_body);
+    v3("receiver v_body", receiver_v_body);
     v3("w_body", receiver_w_body);
     v3("probe force", probe_force);
     v3("moment", probe_moment);
@@ -107,11 +104,9 @@ inline refueling::Inputs inputs_of(const RefuelingCase& c) {
     to.y = v[1];
     to.z = v[2];
   };
-  set(in.TankerCarriedNED.velocity, c.tanker_v_ned);
   set(in.TankerBody.velocity, c.tanker_v_body);
   set(in.TankerBody.angular_velocity, c.tanker_w_body);
   set(in.Drogue.velocity, c.drogue_v);
-  set(in.ReceiverCarriedNED.velocity, c.receiver_v_ned);
   set(in.ReceiverBody.velocity, c.receiver_v_body);
   set(in.ReceiverBody.angular_velocity, c.receiver_w_body);
   in.TankerVortices.airspeed = c.airspeed;
@@ -213,9 +208,12 @@ inline void check_refueling_motion(const refueling::View& v, const RefuelingCase
                  max_abs_diff(pt.value().linear, probe_linear)),
         kVelocity, sample);
 
-  // tanker_ned_rate = angular_velocity of TankerCarriedNED relative_to ECEF in TankerCarriedNED
+  // tanker_ned_rate = angular_velocity of TankerCarriedNED relative_to ECEF in TankerCarriedNED,
+  // from the body's velocity (velocity from TankerBody) turned into NED axes by KDL's frames
+  const KDL::Vector tanker_v_ned =
+      f.tanker_ned.M.Inverse() * (f.tanker_body.M * vector_of(c.tanker_v_body));
   const KDL::Vector transport =
-      transport_rate_ned(c.tanker_lat_deg, c.tanker_h, c.tanker_v_ned[0], c.tanker_v_ned[1]);
+      transport_rate_ned(c.tanker_lat_deg, c.tanker_h, tanker_v_ned.x(), tanker_v_ned.y());
   t.add("tanker_ned_rate (relative, per component)",
         relative_diff(v.tanker_ned_rate().xyz(), transport), kTransportRateRelative, sample);
 
@@ -337,11 +335,6 @@ class RefuelingSampler {
     c.hdu_x = uniform(-100.0, 100.0);
     c.hdu_y = uniform(-100.0, 100.0);
     c.hdu_z = uniform(-100.0, 100.0);
-    for (double* v : {c.tanker_v_ned, c.receiver_v_ned}) {
-      v[0] = uniform(-250.0, 250.0);
-      v[1] = uniform(-250.0, 250.0);
-      v[2] = uniform(-15.0, 15.0);
-    }
     for (double* v : {c.tanker_v_body, c.receiver_v_body}) {
       v[0] = uniform(100.0, 250.0);
       v[1] = uniform(-15.0, 15.0);
@@ -401,12 +394,10 @@ inline std::vector<RefuelingCase> refueling_edge_cases() {
     c.hdu_x = 50.0;
     c.hdu_y = -20.0;
     c.hdu_z = 10.0;
-    const double tv[3] = {200.0, -150.0, 5.0}, bv[3] = {230.0, 2.0, -3.0};
+    const double bv[3] = {230.0, 2.0, -3.0};
     const double bw[3] = {0.1, -0.05, 0.2}, dv[3] = {-1.0, 0.5, 2.0};
     const double f[3] = {100.0, -2000.0, 500.0}, m[3] = {-30.0, 40.0, 700.0};
     for (int i = 0; i < 3; ++i) {
-      c.tanker_v_ned[i] = tv[i];
-      c.receiver_v_ned[i] = -tv[i];
       c.tanker_v_body[i] = bv[i];
       c.receiver_v_body[i] = bv[i];
       c.tanker_w_body[i] = bw[i];

@@ -178,11 +178,9 @@ TEST(NoAllocation, StepsAndQueriesOfBothWorlds) {
       r.ReceiverBody.orientation.yaw = -r.TankerBody.orientation.yaw;
       r.ReceiverBody.orientation.pitch = 0.2 * std::sin(t);
       r.ReceiverBody.orientation.roll = 0.1 * std::cos(t);
-      r.TankerCarriedNED.velocity = worldc::cartesian(200 * std::cos(t), 100 * std::sin(t), 1);
       r.TankerBody.velocity = worldc::cartesian(220, 2 * std::sin(t), -1);
       r.TankerBody.angular_velocity = worldc::cartesian(0.01, 0.02 * std::cos(t), -0.03);
       r.Drogue.velocity = worldc::cartesian(std::cos(t), -std::sin(t), 0.5);
-      r.ReceiverCarriedNED.velocity = r.TankerCarriedNED.velocity;
       r.ReceiverBody.velocity = worldc::cartesian(221, 0, std::cos(t));
       r.ReceiverBody.angular_velocity = worldc::cartesian(-0.02, 0.01, 0.05 * std::sin(t));
       r.TankerVortices.airspeed = 200 + 10 * std::sin(t);

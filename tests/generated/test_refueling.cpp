@@ -122,9 +122,7 @@ TEST(Refueling, LiteralMotionAtTheEquator) {
   // Both aircraft at lat 0, lon 0, h 0 heading north at 200 m/s, the receiver yawing at 0.1 rad/s,
   // the drogue moving at (1, -2, 0.5) m/s in HoseExit axes (= the tanker's body = NED axes).
   refueling::Inputs in = ref::valid_defaults();
-  in.TankerCarriedNED.velocity.x = 200.0;
   in.TankerBody.velocity.x = 200.0;
-  in.ReceiverCarriedNED.velocity.x = 200.0;
   in.ReceiverBody.velocity.x = 200.0;
   in.ReceiverBody.angular_velocity.z = 0.1;
   in.Drogue.velocity.x = 1.0;

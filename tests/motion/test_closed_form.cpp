@@ -122,7 +122,10 @@ TEST(ClosedForm, TankerNedRateAt45DegreesNorth) {
   refueling::Inputs in;
   traj::refueling_inputs(0.0, in);  // a valid step, then the tanker's NED frame as stated
   in.TankerCarriedNED.position = {lat, deg(-3.0), h};
-  in.TankerCarriedNED.velocity = {vn, ve, -7.0};  // climbing at 7 m/s: no effect on the rate
+  // The body's velocity, which the carried frame takes (velocity from TankerBody): (vn, ve, -7) m/s in
+  // NED axes, climbing at 7 m/s (no effect on the rate).
+  const V3 v_body = traj::kTankerAttitude.R(0.0).transpose() * V3(vn, ve, -7.0);
+  in.TankerBody.velocity = {v_body.x(), v_body.y(), v_body.z()};
   worldc::Status status;
   const refueling::View& v = world.synchronize(in, status);
   ASSERT_TRUE(status.is_ok());

@@ -154,11 +154,12 @@ template <class Carried, class Body>
 void add_aircraft(kref::Tree& T, const std::string& carried, const std::string& body,
                   const Carried& c, const Body& b) {
   const worldc::Geodetic& g = c.position;
+  // The carried frame's velocity is the body's (velocity from BODY), in the carried frame's axes.
+  const KDL::Vector v_ned = rpy(b.orientation) * kv(b.velocity);
   T.frame(carried, "ECEF", ned(g));
-  T.velocity(carried, kv(c.velocity), carried);
+  T.velocity(carried, v_ned, carried);
   T.angular_velocity(
-      carried,
-      kv(traj::transport_rate(g.latitude, g.height, V3(c.velocity.x, c.velocity.y, c.velocity.z))),
+      carried, kv(traj::transport_rate(g.latitude, g.height, V3(v_ned.x(), v_ned.y(), v_ned.z()))),
       carried);
   T.frame(body, carried, KDL::Frame(rpy(b.orientation)), "ECEF");
   T.velocity(body, kv(b.velocity), body);

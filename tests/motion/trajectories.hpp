@@ -224,8 +224,8 @@ void refueling_inputs(double t, Inputs& in) {
   in.TankerCarriedNED.position = {kTankerTrack.lat.at(t), kTankerTrack.lon.at(t),
                                   kTankerTrack.h.at(t)};
   const V3 v_tanker = kTankerTrack.v_ned(t);
-  in.TankerCarriedNED.velocity = {v_tanker.x(), v_tanker.y(), v_tanker.z()};
-  // TankerBody: pose parent TankerCarriedNED (same origin), twist parent ECEF.
+  // TankerBody: pose parent TankerCarriedNED (same origin), twist parent ECEF; its velocity is the
+  // carried frame's too (velocity from TankerBody).
   in.TankerBody.orientation = {kTankerAttitude.yaw.at(t), kTankerAttitude.pitch.at(t),
                                kTankerAttitude.roll.at(t)};
   const M3 R_ned_body = kTankerAttitude.R(t);
@@ -240,7 +240,6 @@ void refueling_inputs(double t, Inputs& in) {
   in.ReceiverCarriedNED.position = {kReceiverTrack.lat.at(t), kReceiverTrack.lon.at(t),
                                     kReceiverTrack.h.at(t)};
   const V3 v_receiver = kReceiverTrack.v_ned(t);
-  in.ReceiverCarriedNED.velocity = {v_receiver.x(), v_receiver.y(), v_receiver.z()};
   in.ReceiverBody.orientation = {kReceiverAttitude.yaw.at(t), kReceiverAttitude.pitch.at(t),
                                  kReceiverAttitude.roll.at(t)};
   const M3 R_ned_rb = kReceiverAttitude.R(t);

@@ -171,7 +171,8 @@ def check_default_run(sim: str, plot: str) -> None:
                 width, height = struct.unpack(">II", data[16:24])
                 check(width <= 1600 and height <= 1500, f"{png.name}: {width} x {height} px fits a screen")
         twist = (out / "twist_tree.dot").read_text() if (out / "twist_tree.dot").is_file() else ""
-        for frame, how in (("TankerCarriedNED", "angular velocity: transport rate"), ("Drogue", "angular velocity: zero"),
+        for frame, how in (("TankerCarriedNED", "angular velocity: transport rate"),
+                           ("TankerCarriedNED", "velocity: from TankerBody"), ("Drogue", "angular velocity: zero"),
                            ("ReceiverBody", "velocity: input"), ("ProbeTip", "velocity: fixed in parent")):
             label = [line for line in twist.splitlines() if line.strip().startswith(f'"twist.{frame}" [label=')]
             check(bool(label) and how in label[0], f"twist tree: {frame}'s node says '{how}'")
