@@ -1,13 +1,20 @@
 # worldc: the C++98 runtime, the CMake function that compiles .world files, and the C++ tests.
 cmake_minimum_required(VERSION 3.16)
-project(worldc CXX)
+project(worldc VERSION 0.1 LANGUAGES CXX)
 
-option(WORLDC_BUILD_TESTS "Build the C++ tests (GoogleTest, GeographicLib, KDL)" ON)
-option(WORLDC_BUILD_EXAMPLES "Build the examples and the demo" ON)
+# As a subproject (add_subdirectory), worldc builds only what its user needs: the runtime.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(worldc_top_level ON)
+else()
+  set(worldc_top_level OFF)
+endif()
+option(WORLDC_BUILD_TESTS "Build the C++ tests (GoogleTest, GeographicLib, KDL)" ${worldc_top_level})
+option(WORLDC_BUILD_EXAMPLES "Build the examples and the demo" ${worldc_top_level})
+option(WORLDC_INSTALL "Install rules for the compiler, the runtime and the CMake package" ${worldc_top_level})
 option(WORLDC_BUILD_BENCH "Build the benchmarks (Google Benchmark, tf2, KDL)" OFF)
 set(WORLDC_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
-if(NOT CMAKE_BUILD_TYPE)
+if(worldc_top_level AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 if(WORLDC_SANITIZE)
@@ -16,12 +23,10 @@ if(WORLDC_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-
-# The flags every runtime and generated translation unit must pass (the C++98 promise).
-set(WORLDC_STRICT_FLAGS -pedantic -Wall -Wextra -Werror)
-
-add_subdirectory(runtime)
-include(cmake/worldc.cmake)
+include(cmake/worldc.cmake)  # WORLDC_STRICT_FLAGS, the runtime (worldc::runtime), worldc_add_world
+if(WORLDC_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(WORLDC_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -6,7 +6,7 @@ worldc_add_world(uav_camera_world WORLD uav_camera.world)
 
 add_executable(refueling_demo refueling_demo.cpp)
 target_link_libraries(refueling_demo PRIVATE refueling_world)
-target_compile_options(refueling_demo PRIVATE -std=c++98 ${WORLDC_STRICT_FLAGS})
+worldc_strict_cxx98(refueling_demo)
 
 # The refueling simulation (examples/README-simulation.md). tests/sim builds a copy of these sources.
 add_executable(refueling_sim
@@ -14,4 +14,4 @@ add_executable(refueling_sim
   sim/models.cpp
   sim/parameters.cpp)
 target_link_libraries(refueling_sim PRIVATE refueling_world)
-target_compile_options(refueling_sim PRIVATE -std=c++98 ${WORLDC_STRICT_FLAGS})
+worldc_strict_cxx98(refueling_sim)

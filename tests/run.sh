@@ -6,7 +6,8 @@
 #   tests/run.sh           every test
 #   tests/run.sh --quick   everyday work, on a machine that ran tests/run.sh once: the compiler tests
 #                          that run no C++ compiler (those are the slow ones), the C++ build (make
-#                          rebuilds only what changed) and its tests; no package install, no fuzz.
+#                          rebuilds only what changed) and its tests but the outside-project one
+#                          (tests/cmake); no package install, no fuzz.
 #
 # One C++ build, every target under the sanitizers: the same tests as a plain build, and they find more
 # (optimised code is tested too: worldc run, which the compiler tests run, compiles at -O2). At -Og: half
@@ -43,8 +44,11 @@ else
 fi
 
 echo "== C++ tests (sanitizers)"
+if $quick; then
+  set -- -LE fresh-build  # the outside project built from scratch three times (tests/cmake)
+fi
 if wait "$build"; then
-  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" || failed="$failed ctest"
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" "$@" || failed="$failed ctest"
 else
   tail -n 60 "$log"
   failed="$failed C++-build"

@@ -79,6 +79,9 @@ def command_build(args) -> int:
     if depfile is not None:
         # Its folder must exist, unless it is the output folder, which build makes (worldc.cmake's case).
         emit.check_file(depfile, "the depfile", make_folder=depfile.parent.resolve() == output.resolve())
+    stamp = Path(args.stamp) if args.stamp else None
+    if stamp is not None:
+        emit.check_file(stamp, "the stamp", make_folder=stamp.parent.resolve() == output.resolve())
     result, world_plan = pipeline.plan_world(args.file, args.sources)
     if not _report(result) or world_plan is None:
         return EXIT_USER
@@ -99,7 +102,11 @@ def command_build(args) -> int:
               f"does not begin with worldc's banner for {world_plan.source_path}, so it may be yours (if it is "
               f"stale, delete it: compiled with the others, it would define names twice)", file=sys.stderr)
     if depfile is not None:
-        emit.write_depfile(depfile, output, files, Path(args.file), world_plan.dependencies)
+        # With a stamp, the stamp is what the build system compares with the inputs.
+        outputs = [stamp] if stamp is not None else [output / name for name in sorted(files)]
+        emit.write_depfile(depfile, outputs, Path(args.file), world_plan.dependencies)
+    if stamp is not None:
+        emit.touch_stamp(stamp)
     return EXIT_OK
 
 
@@ -175,6 +182,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("file", metavar="FILE", help="the .world file")
     p.add_argument("-o", "--output", metavar="DIR", required=True, help="output folder")
     p.add_argument("--depfile", metavar="FILE", help="also write a Makefile-style list of the files the output depends on")
+    p.add_argument("--stamp", metavar="FILE",
+                   help="also touch FILE after a successful build, and make it the depfile's target: a build system's "
+                        "record that the build ran (unchanged files keep their times)")
     p.add_argument("--expect-name", metavar="NAME", help="fail unless the world is named NAME (build systems that name outputs after the file)")
     _sources_argument(p)
     p.set_defaults(handler=command_build)

@@ -248,14 +248,24 @@ def remove_files(paths: list[Path]) -> None:
             raise OutputError(path, reason(error), "the stale file", "remove") from None
 
 
-def write_depfile(depfile: Path, output: Path, files: dict[str, str], world: Path, dependencies: tuple[str, ...]) -> None:
-    """For build systems (Make's syntax, which CMake and Ninja read): the generated files depend on the
-    .world file and on the files it names (relative to its folder)."""
+def write_depfile(depfile: Path, outputs: list[Path], world: Path, dependencies: tuple[str, ...]) -> None:
+    """For build systems (Make's syntax, which CMake and Ninja read): the outputs (the generated files, or
+    the build's stamp) depend on the .world file and on the files it names (relative to its folder)."""
     folder = world.resolve().parent
     inputs = [world.resolve()] + [(folder / name).resolve() for name in dependencies]
-    targets = " ".join(_make_escape(str((output / name).resolve())) for name in sorted(files))
+    targets = " ".join(_make_escape(str(path.resolve())) for path in outputs)
     text = f"{targets}: " + " ".join(_make_escape(str(p)) for p in inputs) + "\n"
     write_bytes(depfile, text.encode("utf-8"))
+
+
+def touch_stamp(stamp: Path) -> None:
+    """The build system's record that a build ran: its time is now, its bytes empty. The generated files
+    keep their times when their bytes did not change, so a build system that compares them with their
+    inputs would run worldc again at every build; it compares the stamp instead."""
+    try:
+        stamp.touch()
+    except OSError as error:
+        raise OutputError(stamp, reason(error), "the stamp", "write") from None
 
 
 def _make_escape(path: str) -> str:

@@ -98,6 +98,26 @@ def test_depfile_lists_the_world_and_its_grid(tmp_path):
     assert str(world) in text and str(ROOT / "examples" / "airfield_wind.grid") in text
 
 
+def test_stamp_is_touched_and_is_the_depfiles_target(tmp_path):
+    """--stamp: a build system compares the stamp, not the generated files, which keep their times when
+    their bytes do not change."""
+    import os
+    world, out = ROOT / "examples" / "uav_camera.world", tmp_path / "out"
+    args = ["build", str(world), "-o", str(out), "--depfile", str(out / "d"), "--stamp", str(out / "s")]
+    assert run_cli(*args)[0] == 0
+    assert (out / "d").read_text().split(":")[0].split() == [str(out / "s")]
+    os.utime(out / "s", ns=(1, 1))
+    header = (out / "uav_camera.hpp").stat().st_mtime_ns
+    assert run_cli(*args)[0] == 0
+    assert (out / "s").stat().st_mtime_ns > 1 and (out / "uav_camera.hpp").stat().st_mtime_ns == header
+
+
+def test_a_stamp_that_cannot_be_written_is_refused_before_any_work(tmp_path):
+    world, out = ROOT / "examples" / "uav_camera.world", tmp_path / "out"
+    code, _, err = run_cli("build", str(world), "-o", str(out), "--stamp", str(tmp_path / "no" / "such" / "s"))
+    assert code == 1 and "cannot write the stamp" in err and not out.exists(), err
+
+
 def test_describe_into_a_closed_pipe_is_not_an_error():
     """`worldc describe X | head -1`: the reader leaves early; worldc stops quietly with exit code 0.
     (`true` reads nothing and exits at once, so every write of worldc meets a closed pipe.)"""

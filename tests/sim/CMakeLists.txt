@@ -13,7 +13,7 @@ else()
     ${sim_sources}/sim/models.cpp
     ${sim_sources}/sim/parameters.cpp)
   target_link_libraries(sim_refueling PRIVATE generated_refueling)
-  target_compile_options(sim_refueling PRIVATE -std=c++98 ${WORLDC_STRICT_FLAGS})
+  worldc_strict_cxx98(sim_refueling)
 endif()
 
 add_test(NAME sim.refueling_default_run
