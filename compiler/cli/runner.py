@@ -81,8 +81,13 @@ def _run_compiler(command: list[str]) -> None:
         raise EnvironmentFailure("compiling failed (a bug in worldc or a broken compiler):\n" + done.stderr[-4000:])
 
 
+PRECOMPILED = "worldc_all.hpp"  # beside the archive: every runtime header, and its precompiled form
+
+
 def runtime_archive() -> Path:
-    """The runtime compiled once per content of its sources into a static library in the cache."""
+    """The runtime compiled once per content of its sources into a static library in the cache, with a
+    precompiled header of all its headers (PRECOMPILED), which a world's compile includes first: most
+    of a small world's compile is parsing Eigen and the runtime, done once here instead."""
     files = sorted(p for p in RUNTIME.rglob("*") if p.is_file() and p.suffix in (".hpp", ".cpp"))
     digest = hashlib.sha256("\0".join(_compile_command() + [eigen_include()]).encode())
     for path in files:
@@ -97,12 +102,15 @@ def runtime_archive() -> Path:
         ar = shutil.which("ar")
         if ar is None:
             raise EnvironmentFailure("'ar' not found (install Debian's binutils)")
-        commands = [_compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include(),
-                                          "-c", str(source), "-o", str(work / (source.stem + ".o"))]
+        flags = _compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include()]
+        commands = [flags + ["-c", str(source), "-o", str(work / (source.stem + ".o"))]
                     for source in files if source.suffix == ".cpp"]
+        headers = sorted(str(p.relative_to(RUNTIME / "include")) for p in files if p.suffix == ".hpp")
+        (work / PRECOMPILED).write_text("".join(f"#include <{h}>\n" for h in headers))
+        header = flags + ["-x", "c++-header", str(work / PRECOMPILED), "-o", str(work / (PRECOMPILED + ".gch"))]
         # One compiler per core: the sources are independent (list() re-raises the first failure).
         with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-            list(pool.map(_run_compiler, commands))
+            list(pool.map(_run_compiler, [header] + commands))
         _run_compiler([ar, "rcs", str(work / "libworldc_runtime.a"), *(command[-1] for command in commands)])
 
     _atomic_folder(folder, build)
@@ -126,7 +134,10 @@ def build_program(world_plan) -> Path:
     def build(work: Path) -> None:
         emit.write_files(work, files)
         sources = [str(work / name) for name in sorted(files) if name.endswith(".cpp")]
+        # -include the runtime's headers first: the compiler reads their precompiled form (or, should it
+        # refuse it, the text: the same program, compiled slower).
         _run_compiler(_compile_command() + ["-I", str(work), "-I", str(RUNTIME / "include"), "-isystem", eigen_include(),
+                                            "-include", str(archive.parent / PRECOMPILED),
                                             *sources, str(archive), "-o", str(work / "world")])
 
     _atomic_folder(folder, build)
