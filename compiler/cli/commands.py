@@ -134,15 +134,10 @@ def command_describe(args) -> int:
 def describe_lines(world_plan) -> list[str]:
     """One line per CSV column: direction, name, unit, meaning. `t` comes first in both files."""
     lines = ["input  t  s  time of the step (copied to the output)"]
-    for column in world_plan.input_columns:
-        lines.append(f"input  {column.name}  {column.unit}  {column.description}")
-    for query in world_plan.queries:
-        for column in query.argument_columns:
-            lines.append(f"input  {column.name}  {column.unit}  {column.description}")
+    columns = emit.described_columns(world_plan)
+    lines += [f"input  {name}  {unit}  {meaning}" for direction, name, unit, meaning in columns if direction == "input"]
     lines.append("output  t  s  time of the step")
-    for query in world_plan.queries:
-        for column in query.output_columns:
-            lines.append(f"output  {column.name}  {column.unit}  {query.name}: {column.description}")
+    lines += [f"output  {name}  {unit}  {meaning}" for direction, name, unit, meaning in columns if direction == "output"]
     for query in world_plan.queries:
         if not query.output_columns:
             lines.append(f"# {query.name}: {query.description}; it takes an array, so it is in the C++ API only, not in run's CSV")
@@ -158,6 +153,17 @@ def command_run(args) -> int:
     if world_plan is None:
         return EXIT_USER
     return runner.run(world_plan, inputs, output)
+
+
+def command_fmu(args) -> int:
+    from . import fmu
+
+    output = Path(args.output)
+    fmu.check_output(output)
+    world_plan = _plan(args.file)
+    if world_plan is None:
+        return EXIT_USER
+    return fmu.build(world_plan, output)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -205,6 +211,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", metavar="OUT.csv", help="where to write the outputs (default: standard output)")
     _sources_argument(p)
     p.set_defaults(handler=command_run)
+
+    p = commands.add_parser("fmu", help="build an FMI 2.0 Co-Simulation FMU of a world", description="Build NAME.fmu: modelDescription.xml (every input and output of 'describe' a real variable, value references in that order), binaries/linux64/WORLD.so (compiled with the system C++ compiler, as run compiles), and sources/ to rebuild it elsewhere.")
+    p.add_argument("file", metavar="FILE", help="the .world file")
+    p.add_argument("-o", "--output", metavar="NAME.fmu", required=True, help="the FMU to write")
+    p.set_defaults(handler=command_fmu)
     return parser
 
 

@@ -44,7 +44,8 @@ def cache_root() -> Path:
 
 
 def _compile_command() -> list[str]:
-    return [compiler(), "-std=c++98", "-O2", "-pedantic", "-Wall", "-Wextra", "-Werror"]
+    # -fPIC: the runtime archive also goes into FMUs' shared libraries (worldc fmu).
+    return [compiler(), "-std=c++98", "-O2", "-fPIC", "-pedantic", "-Wall", "-Wextra", "-Werror"]
 
 
 def _atomic_folder(folder: Path, build) -> None:
@@ -70,7 +71,7 @@ def _atomic_folder(folder: Path, build) -> None:
             shutil.rmtree(work, ignore_errors=True)
 
 
-def _say(message: str) -> None:
+def say(message: str) -> None:
     """A compile takes from seconds to minutes: say what is going on, on stderr (stdout may be the CSV)."""
     print("worldc: " + message, file=sys.stderr, flush=True)
 
@@ -96,7 +97,7 @@ def runtime_archive() -> Path:
     archive = folder / "libworldc_runtime.a"
     if archive.exists():
         return archive
-    _say(f"compiling the worldc runtime library (first run of this version; cached in {folder})...")
+    say(f"compiling the worldc runtime library (first run of this version; cached in {folder})...")
 
     def build(work: Path) -> None:
         ar = shutil.which("ar")
@@ -129,7 +130,7 @@ def build_program(world_plan) -> Path:
     program = folder / "world"
     if program.exists():
         return program
-    _say(f"compiling world '{world_plan.world}' and its CSV driver (first run of this version; cached in {folder})...")
+    say(f"compiling world '{world_plan.world}' and its CSV driver (first run of this version; cached in {folder})...")
 
     def build(work: Path) -> None:
         emit.write_files(work, files)
@@ -142,6 +143,14 @@ def build_program(world_plan) -> Path:
 
     _atomic_folder(folder, build)
     return program
+
+
+def compile_shared(sources: list[str], include: Path, archive: Path, output: Path) -> None:
+    """A shared library of sources and the runtime archive (an FMU's binary), as the worldc run programs are
+    compiled, with the runtime's precompiled header."""
+    _run_compiler(_compile_command() + ["-shared", "-I", str(include), "-I", str(RUNTIME / "include"),
+                                        "-isystem", eigen_include(), "-include", str(archive.parent / PRECOMPILED),
+                                        *sources, str(archive), "-o", str(output)])
 
 
 def check_paths(inputs: Path, output: Path | None) -> None:

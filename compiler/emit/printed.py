@@ -120,6 +120,24 @@ class Driver:
     input_columns: tuple[Column, ...]
     queries: tuple[DriverQuery, ...]
 
+    @property
+    def inputs(self) -> tuple[Column, ...]:
+        """Every input in the order the step reads them: the frames' and winds', then the queries' arguments."""
+        return self.input_columns + tuple(c for q in self.queries for c in q.argument_columns)
+
+    @property
+    def outputs(self) -> tuple[Column, ...]:
+        """Every output in the order the step writes them."""
+        return tuple(c for q in self.queries for c in q.output_columns)
+
+    @property
+    def input_count(self) -> int:
+        return len(self.inputs)
+
+    @property
+    def output_count(self) -> int:
+        return len(self.outputs)
+
 
 def _columns(spell: Speller, items) -> tuple[Column, ...]:
     return tuple(Column(c.name, c.unit, c.description, spell.expr(c.read), spell.expr(c.check) if c.check else "")

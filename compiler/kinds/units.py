@@ -31,6 +31,14 @@ SI_UNIT: dict[str, str] = {"length": "m", "angle": "rad", "velocity": "m/s", "an
 
 KIND_OF_UNIT: dict[str, str] = {unit: kind for kind, table in UNITS.items() for unit in table}
 
+# Each SI unit as a product of powers of the base units, as FMI's <BaseUnit> spells it (kg, m, s, A, K,
+# mol, cd, rad): the unit definitions of an FMU's modelDescription.xml.
+SI_BASE_UNITS: dict[str, dict[str, int]] = {
+    "m": {"m": 1}, "rad": {"rad": 1}, "m/s": {"m": 1, "s": -1}, "rad/s": {"s": -1, "rad": 1}, "s": {"s": 1},
+    "kg": {"kg": 1}, "kg/m^3": {"kg": 1, "m": -3}, "N": {"kg": 1, "m": 1, "s": -2}, "N.m": {"kg": 1, "m": 2, "s": -2},
+    "m^2/s": {"m": 2, "s": -1}, "1/rad": {"rad": -1}, "m^2": {"m": 2}, "1": {},
+}
+
 
 # Spelled-out unit words that users write (lower case, singular and plural) -> the symbol the language
 # takes: the did-you-mean of E308, whose string distance alone cannot link 'meters' to 'm'.

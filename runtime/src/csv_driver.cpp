@@ -1,6 +1,7 @@
 // The program behind `worldc run`.  Conventions: worldc/csv_driver.hpp.
 #include <worldc/csv_driver.hpp>
 #include <worldc/status.hpp>
+#include <worldc/status_text.hpp>
 
 #include <cerrno>
 #include <cstdio>
@@ -82,13 +83,6 @@ std::string number_text(const char* format, double value) {
   char text[32];
   std::sprintf(text, format, value);
   return text;
-}
-
-// The message of a failed validation: "'ELEMENT' FIELD WHAT[ DOMAIN]".
-std::string invalid(const Status& status) {
-  std::string message =
-      std::string("'") + status.element() + "' " + status.field() + " " + status.what();
-  return *status.domain() ? message + " " + status.domain() : message;
 }
 
 // The length of a list of names that ends with a null pointer.
@@ -208,7 +202,7 @@ int run_csv(int argc, char** argv, const CsvProgram& program) {
                       ": the time of a step must be a finite number");
     }
     program.step(program.context, &values[0] + 1, &results[0], status);
-    if (!status.is_ok()) return fail(shown, number, invalid(status));
+    if (!status.is_ok()) return fail(shown, number, message_of(status));
     // The row is written only once the step has accepted every value.
     std::string row = number_text("%.17g", t);
     for (std::size_t k = 0; k < output_count; ++k) row += number_text(",%.17g", results[k]);

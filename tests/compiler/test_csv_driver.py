@@ -63,7 +63,8 @@ def programs(tmp_path_factory):
     for name, defines in (("divide", []), ("empty", ["-DNO_COLUMNS"])):
         built[name] = folder / name
         subprocess.run(CXX98 + defines + [str(folder / "main.cpp"), str(ROOT / "runtime" / "src" / "csv_driver.cpp"),
-                                          str(ROOT / "runtime" / "src" / "status.cpp"), "-o", str(built[name])], check=True)
+                                          str(ROOT / "runtime" / "src" / "status.cpp"), str(ROOT / "runtime" / "src" / "status_text.cpp"),
+                                          "-o", str(built[name])], check=True)
     return built
 
 

@@ -1,0 +1,91 @@
+"""`worldc fmu`: a world as an FMI 2.0 Co-Simulation FMU. The archive holds modelDescription.xml,
+binaries/linux64/NAME.so (the world, its FMU part and the runtime, compiled with the system C++ compiler as
+`run` compiles, into a shared library) and sources/ (the same code and the runtime's, to rebuild it for
+another platform: sources/BUILD.txt). Written to a temporary file and moved into place once complete.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import zipfile
+from pathlib import Path
+
+from .. import emit
+from ..diagnostics import EXIT_OK, EnvironmentFailure
+from . import runner
+
+RUNTIME_SOURCES = "worldc_runtime"  # the runtime's .cpp files, in sources/
+FMI_FUNCTIONS = runner.RUNTIME / "fmi2" / "fmi2_functions.cpp"
+BUILD_NOTE = """Rebuild {model}.so from these sources (C++98, Eigen 3.4 headers on the include path):
+
+    c++ -std=c++98 -O2 -fPIC -shared -I . -isystem /usr/include/eigen3 \\
+        {sources} -o {model}.so
+
+The FMI 2.0 functions are in {runtime}/fmi2_functions.cpp; the world's part in {model}_fmu.cpp.
+"""
+
+
+def _runtime_files() -> tuple[list[tuple[Path, str]], list[str]]:
+    """(file, its name in sources/) of the runtime's headers and sources, and the sources' names."""
+    headers = [(p, str(p.relative_to(runner.RUNTIME / "include"))) for p in sorted((runner.RUNTIME / "include").rglob("*.hpp"))]
+    sources = sorted((runner.RUNTIME / "src").glob("*.cpp")) + [FMI_FUNCTIONS]
+    named = [(p, f"{RUNTIME_SOURCES}/{p.name}") for p in sources]
+    return headers + named, [name for _, name in named]
+
+
+def check_output(output: Path) -> None:
+    if output.suffix != ".fmu":
+        raise emit.OutputError(output, "an FMU's name ends in .fmu")
+    emit.check_file(output)
+
+
+def build(world_plan, output: Path) -> int:
+    world_files = emit.emit_world(world_plan)
+    runtime_files, runtime_sources = _runtime_files()
+    fmu_files = emit.fmu_files(world_plan, world_files, runtime_sources)
+    model = world_plan.world
+    source = f"{world_plan.namespace}_fmu.cpp"
+    archive = runner.runtime_archive()
+    work = Path(tempfile.mkdtemp(prefix="worldc-fmu-"))
+    try:
+        generated = {**world_files, source: fmu_files[source]}
+        emit.write_files(work, generated)
+        runner.say(f"compiling the FMU of world '{model}'...")
+        runner.compile_shared([str(work / n) for n in sorted(generated) if n.endswith(".cpp")] + [str(FMI_FUNCTIONS)],
+                              work, archive, work / f"{model}.so")
+        note = BUILD_NOTE.format(model=model, runtime=RUNTIME_SOURCES, sources=" ".join(
+            sorted(n for n in generated if n.endswith(".cpp")) + [f"{RUNTIME_SOURCES}/*.cpp"]))
+        entries = [("modelDescription.xml", fmu_files["modelDescription.xml"].encode()),
+                   (f"binaries/linux64/{model}.so", (work / f"{model}.so").read_bytes())]
+        entries += [(f"sources/{name}", text.encode()) for name, text in sorted(generated.items())]
+        entries += [(f"sources/{name}", path.read_bytes()) for path, name in runtime_files]
+        entries.append(("sources/BUILD.txt", note.encode()))
+        _write_zip(output, entries)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return EXIT_OK
+
+
+def _write_zip(output: Path, entries: list[tuple[str, bytes]]) -> None:
+    """The archive, byte for byte the same for the same entries (fixed times, sorted), moved into place."""
+    folder = output.resolve().parent
+    handle, temporary = tempfile.mkstemp(prefix=".worldc-", suffix=".fmu", dir=folder)
+    os.close(handle)
+    try:
+        with zipfile.ZipFile(temporary, "w", zipfile.ZIP_DEFLATED) as z:
+            for name, data in sorted(entries):
+                info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))
+                info.external_attr = 0o644 << 16
+                info.compress_type = zipfile.ZIP_DEFLATED
+                z.writestr(info, data)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(temporary, 0o666 & ~mask)  # as any file the user writes, not mkstemp's 0600
+        os.replace(temporary, output)
+    except OSError as error:
+        raise emit.OutputError(output, emit.reason(error)) from None
+    finally:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
