@@ -3,7 +3,7 @@
 # prefix:
 #   bin/worldc                     the launcher (runs share/worldc/worldc)
 #   share/worldc/                  the compiler (compiler/, templates/, dsl/world.lark, worldc) and the
-#                                  runtime's sources, which `worldc run` compiles
+#                                  runtime's sources, which `worldc run` and `worldc fmu` compile
 #   include/worldc/, lib/libworldc_runtime.a
 #   lib/cmake/worldc/              worldcConfig.cmake, its version, the exported target, worldc.cmake
 include(GNUInstallDirs)
@@ -20,7 +20,7 @@ install(DIRECTORY compiler DESTINATION ${WORLDC_INSTALL_DATADIR}
         FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY templates DESTINATION ${WORLDC_INSTALL_DATADIR})
 install(FILES dsl/world.lark DESTINATION ${WORLDC_INSTALL_DATADIR}/dsl)
-install(DIRECTORY runtime/include runtime/src DESTINATION ${WORLDC_INSTALL_DATADIR}/runtime)
+install(DIRECTORY runtime/include runtime/src runtime/fmi2 DESTINATION ${WORLDC_INSTALL_DATADIR}/runtime)
 
 # bin/worldc finds share/worldc relative to itself: the prefix can move.
 file(RELATIVE_PATH bin_to_data /${CMAKE_INSTALL_BINDIR} /${WORLDC_INSTALL_DATADIR})

@@ -16,6 +16,13 @@
 # compiled as C++98 with the strict flags (worldc_strict_cxx98), whatever the user's standard is.
 # SOURCES N (default 1) spreads the definitions over N source files, which a parallel build compiles
 # at once: for worlds of thousands of frames.
+#
+# worldc_add_fmu(TARGET WORLD file.world [OUTPUT NAME.fmu])
+#
+# Builds the world's FMI 2.0 Co-Simulation FMU (docs/fmu.md), by default ${CMAKE_CURRENT_BINARY_DIR}/
+# NAME.fmu, in the default build (TARGET names that step). Its binary is compiled by this build, with
+# its compiler and flags, against worldc::runtime; `worldc fmu --binary` packs it with the model
+# description and the sources. Rebuilt when the .world or anything it is made of changes.
 include_guard(GLOBAL)
 
 # WORLDC_ROOT: the folder of the launcher `worldc`, the compiler, the templates, the grammar and the
@@ -54,13 +61,54 @@ function(worldc_add_world target)
   endif()
   get_filename_component(world ${ARG_WORLD} ABSOLUTE)
   get_filename_component(name ${world} NAME_WE)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/worldc/${name})
+  _worldc_world_library(${target} ${world} ${ARG_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/worldc/${name} "")
+endfunction()
+
+function(worldc_add_fmu target)
+  cmake_parse_arguments(ARG "" "WORLD;OUTPUT" "" ${ARGN})
+  if(NOT ARG_WORLD)
+    message(FATAL_ERROR "worldc_add_fmu(${target}): WORLD file.world is required")
+  endif()
+  get_filename_component(world ${ARG_WORLD} ABSOLUTE)
+  get_filename_component(name ${world} NAME_WE)
+  if(NOT ARG_OUTPUT)
+    set(ARG_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${name}.fmu)
+  endif()
+  get_filename_component(fmu ${ARG_OUTPUT} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  # The FMU's binary is built here, with the project's compiler and flags (a cross build's too), from the
+  # world's library, its FMU part (worldc build --fmu) and the standard's functions; worldc fmu packs it.
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/worldc-fmu/${name})
+  _worldc_world_library(${target}_world ${world} 1 ${out} --fmu)
+  add_library(${target}_binary SHARED ${out}/${name}_fmu.cpp ${WORLDC_ROOT}/runtime/fmi2/fmi2_functions.cpp)
+  target_link_libraries(${target}_binary PRIVATE ${target}_world)
+  set_target_properties(${target}_binary PROPERTIES OUTPUT_NAME ${name} PREFIX ""
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/worldc-fmu/binary)
+  worldc_strict_cxx98(${target}_binary)
+  file(GLOB_RECURSE compiler_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
+  file(GLOB template_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/templates/*.j2)
+  add_custom_command(
+    OUTPUT ${fmu}
+    COMMAND ${WORLDC_ROOT}/worldc fmu ${world} -o ${fmu} --binary $<TARGET_FILE:${target}_binary>
+    DEPENDS ${target}_binary ${world} ${compiler_files} ${template_files} ${WORLDC_ROOT}/dsl/world.lark
+    COMMENT "worldc: packing the FMU of ${name} into ${ARG_OUTPUT}"
+    VERBATIM)
+  add_custom_target(${target} ALL DEPENDS ${fmu})
+endfunction()
+
+# _worldc_world_library(TARGET WORLD SOURCES OUT FLAG): the rule that generates WORLD's code into OUT
+# (with FLAG --fmu, its FMU part too) and the static library of it.
+function(_worldc_world_library target world sources_count out flag)
+  get_filename_component(name ${world} NAME_WE)
   # worldc build --sources N writes NAME.cpp, NAME_2.cpp, ..., NAME_N.cpp (compiled in parallel).
   set(sources ${out}/${name}.cpp)
-  if(ARG_SOURCES GREATER 1)
-    foreach(k RANGE 2 ${ARG_SOURCES})
+  if(sources_count GREATER 1)
+    foreach(k RANGE 2 ${sources_count})
       list(APPEND sources ${out}/${name}_${k}.cpp)
     endforeach()
+  endif()
+  set(byproducts ${out}/${name}.hpp ${sources})
+  if(flag)
+    list(APPEND byproducts ${out}/${name}_fmu.cpp)
   endif()
   file(GLOB_RECURSE compiler_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
   file(GLOB template_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/templates/*.j2)
@@ -69,14 +117,15 @@ function(worldc_add_world target)
   set(stamp ${out}/${name}.stamp)
   add_custom_command(
     OUTPUT ${stamp}
-    BYPRODUCTS ${out}/${name}.hpp ${sources}
+    BYPRODUCTS ${byproducts}
     COMMAND ${WORLDC_ROOT}/worldc build ${world} -o ${out} --depfile ${out}/${name}.d --stamp ${stamp}
-            --expect-name ${name} --sources ${ARG_SOURCES}
+            --expect-name ${name} --sources ${sources_count} ${flag}
     DEPENDS ${world} ${compiler_files} ${template_files} ${WORLDC_ROOT}/dsl/world.lark
     DEPFILE ${out}/${name}.d
-    COMMENT "worldc: generating ${name} from ${ARG_WORLD}"
+    COMMENT "worldc: generating ${name} from ${world}"
     VERBATIM)
   add_library(${target} STATIC ${sources} ${out}/${name}.hpp ${stamp})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # it may go into an FMU
   target_include_directories(${target} PUBLIC ${out})
   target_link_libraries(${target} PUBLIC worldc::runtime)
   worldc_strict_cxx98(${target})

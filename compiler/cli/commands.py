@@ -91,6 +91,10 @@ def command_build(args) -> int:
               f"(worldc_add_world names them after the file): rename the world or the file", file=sys.stderr)
         return EXIT_USER
     files = emit.emit_world(world_plan)
+    if args.fmu:  # the world's part of its FMU, for a build system that compiles the FMU (worldc_add_fmu)
+        from . import fmu
+        source = f"{world_plan.namespace}_fmu.cpp"
+        files[source] = fmu.fmu_files(world_plan, files)[source]
     for name in files:
         emit.check_file(output / name)
     emit.write_files(output, files)
@@ -160,10 +164,18 @@ def command_fmu(args) -> int:
 
     output = Path(args.output)
     fmu.check_output(output)
+    binary = Path(args.binary) if args.binary else None
+    fmu.check_binary(binary)
+    depfile = Path(args.depfile) if args.depfile else None
+    if depfile is not None:
+        emit.check_file(depfile, "the depfile")
     world_plan = _plan(args.file)
     if world_plan is None:
         return EXIT_USER
-    return fmu.build(world_plan, output)
+    code = fmu.build(world_plan, output, binary)
+    if depfile is not None:
+        emit.write_depfile(depfile, [output], Path(args.file), world_plan.dependencies)
+    return code
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -188,6 +200,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("file", metavar="FILE", help="the .world file")
     p.add_argument("-o", "--output", metavar="DIR", required=True, help="output folder")
     p.add_argument("--depfile", metavar="FILE", help="also write a Makefile-style list of the files the output depends on")
+    p.add_argument("--fmu", action="store_true", help="also write NAME_fmu.cpp, the world's part of its FMU (see 'fmu')")
     p.add_argument("--stamp", metavar="FILE",
                    help="also touch FILE after a successful build, and make it the depfile's target: a build system's "
                         "record that the build ran (unchanged files keep their times)")
@@ -215,6 +228,9 @@ def _parser() -> argparse.ArgumentParser:
     p = commands.add_parser("fmu", help="build an FMI 2.0 Co-Simulation FMU of a world", description="Build NAME.fmu: modelDescription.xml (every input and output of 'describe' a real variable, value references in that order), binaries/linux64/WORLD.so (compiled with the system C++ compiler, as run compiles), and sources/ to rebuild it elsewhere.")
     p.add_argument("file", metavar="FILE", help="the .world file")
     p.add_argument("-o", "--output", metavar="NAME.fmu", required=True, help="the FMU to write")
+    p.add_argument("--depfile", metavar="FILE", help="also write a Makefile-style list of the files the FMU depends on")
+    p.add_argument("--binary", metavar="LIB.so", help="pack this shared library (built from 'build --fmu' output and "
+                                                      "runtime/fmi2/fmi2_functions.cpp) instead of compiling one")
     p.set_defaults(handler=command_fmu)
     return parser
 

@@ -41,24 +41,41 @@ def check_output(output: Path) -> None:
     emit.check_file(output)
 
 
-def build(world_plan, output: Path) -> int:
+def fmu_files(world_plan, world_files: dict[str, str]) -> dict[str, str]:
+    """The FMU's generated files beside the world's: NAME_fmu.cpp and modelDescription.xml."""
+    return emit.fmu_files(world_plan, world_files, _runtime_files()[1])
+
+
+def check_binary(binary: Path | None) -> None:
+    if binary is not None:
+        emit.check_readable(binary, "the FMU's binary")
+
+
+def build(world_plan, output: Path, binary: Path | None = None) -> int:
+    """The FMU; its binary compiled here, or `binary` (one a build system compiled: worldc_add_fmu)."""
     world_files = emit.emit_world(world_plan)
-    runtime_files, runtime_sources = _runtime_files()
-    fmu_files = emit.fmu_files(world_plan, world_files, runtime_sources)
+    runtime_files, _ = _runtime_files()
+    files = fmu_files(world_plan, world_files)
     model = world_plan.world
     source = f"{world_plan.namespace}_fmu.cpp"
-    archive = runner.runtime_archive()
     work = Path(tempfile.mkdtemp(prefix="worldc-fmu-"))
     try:
-        generated = {**world_files, source: fmu_files[source]}
+        generated = {**world_files, source: files[source]}
         emit.write_files(work, generated)
-        runner.say(f"compiling the FMU of world '{model}'...")
-        runner.compile_shared([str(work / n) for n in sorted(generated) if n.endswith(".cpp")] + [str(FMI_FUNCTIONS)],
-                              work, archive, work / f"{model}.so")
+        if binary is None:
+            archive = runner.runtime_archive()
+            runner.say(f"compiling the FMU of world '{model}'...")
+            binary = work / f"{model}.so"
+            runner.compile_shared([str(work / n) for n in sorted(generated) if n.endswith(".cpp")] + [str(FMI_FUNCTIONS)],
+                                  work, archive, binary)
         note = BUILD_NOTE.format(model=model, runtime=RUNTIME_SOURCES, sources=" ".join(
             sorted(n for n in generated if n.endswith(".cpp")) + [f"{RUNTIME_SOURCES}/*.cpp"]))
-        entries = [("modelDescription.xml", fmu_files["modelDescription.xml"].encode()),
-                   (f"binaries/linux64/{model}.so", (work / f"{model}.so").read_bytes())]
+        try:
+            library = binary.read_bytes()
+        except OSError as error:
+            raise emit.OutputError(binary, emit.reason(error), "the FMU's binary", "read") from None
+        entries = [("modelDescription.xml", files["modelDescription.xml"].encode()),
+                   (f"binaries/linux64/{model}.so", library)]
         entries += [(f"sources/{name}", text.encode()) for name, text in sorted(generated.items())]
         entries += [(f"sources/{name}", path.read_bytes()) for path, name in runtime_files]
         entries.append(("sources/BUILD.txt", note.encode()))

@@ -85,8 +85,9 @@ def fmu_files(plan, world_files: dict[str, str], runtime_sources: list[str]) -> 
     draft = Description(plan.world, "", f"worldc world {plan.world} ({plan.source_path})", variables, unit_list, sources)
     content = render("modelDescription.xml.j2", plan=draft) + "".join(world_files[n] for n in sorted(world_files))
     driver = printed.driver(plan)
-    content += render("fmu.cpp.j2", plan=driver, guid="")
+    names = [v.name for v in variables]
+    content += render("fmu.cpp.j2", plan=driver, guid="", names=names)
     guid = _guid(content)
     description = Description(draft.model, guid, draft.description, variables, unit_list, sources)
-    return {source: render("fmu.cpp.j2", plan=driver, guid=guid),
+    return {source: render("fmu.cpp.j2", plan=driver, guid=guid, names=names),
             "modelDescription.xml": render("modelDescription.xml.j2", plan=description)}

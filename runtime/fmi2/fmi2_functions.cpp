@@ -74,12 +74,14 @@ bool start(Instance* c) {
 // Value references are checked before any value moves: a bad one changes nothing.
 fmi2Status check_references(const Instance* c, const fmi2ValueReference vr[], size_t nvr, bool inputs_only,
                             const char* function) {
-  const unsigned limit = inputs_only ? c->model->inputs : c->model->inputs + c->model->outputs;
+  const unsigned variables = c->model->inputs + c->model->outputs;
   for (size_t k = 0; k < nvr; ++k) {
-    if (vr[k] >= limit) {
+    if (vr[k] >= variables) {
+      return say(c, fmi2Error, "logStatusError", std::string(function) + ": no variable has that value reference");
+    }
+    if (inputs_only && vr[k] >= c->model->inputs) {
       return say(c, fmi2Error, "logStatusError",
-                 std::string(function) + ": no " + (inputs_only ? "input" : "variable") +
-                     " has that value reference");
+                 std::string(function) + ": '" + c->model->names[vr[k]] + "' is an output; only inputs are set");
     }
   }
   return fmi2OK;

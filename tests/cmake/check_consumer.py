@@ -9,7 +9,8 @@ build folder each time (ctest runs this; it takes WORLDC_SOURCE and a scratch fo
   edit that leaves the header's bytes as they were regenerates once, and the build after it runs nothing.
 - include(cmake/worldc.cmake) alone: it configures, and the world's library compiles strictly.
 - find_package: worldc configured alone, built and installed (cmake --install) into a prefix; the
-  project finds it there; the installed `worldc` describes the world.
+  project finds it there; the installed `worldc` describes the world; worldc_add_fmu builds an FMU whose
+  binary loads and takes its model description's GUID, and a second build runs nothing.
 
 Exit 1 with the failed checks listed, 0 when all pass.
 """
@@ -142,15 +143,42 @@ def package(worldc: Path, work: Path) -> None:
                  "share/worldc/templates/world.cpp.j2", "share/worldc/dsl/world.lark", "share/worldc/runtime/src/geodesy.cpp"):
         check((prefix / path).is_file(), f"installed: {path}")
     source, folder = fresh_copy(work, "package"), work / "package-build"
-    configure(source, folder, f"-DCMAKE_PREFIX_PATH={prefix}")
+    configure(source, folder, f"-DCMAKE_PREFIX_PATH={prefix}", "-DCONSUMER_FMU=ON")
     first = build(folder)
     check(GENERATING in first, "find_package: the installed compiler generates the world")
     check(numbers(folder) == [-9.0, -18.0, -27.0], f"find_package: the program runs: {numbers(folder)}")
+    check_fmu(folder / "beacon.fmu", work / "fmu")
+    again = build(folder)
+    check("packing the FMU" not in again and "Building CXX" not in again, f"worldc_add_fmu: a second build runs nothing:\n{again}")
     commands = compiled(folder, "worldc/beacon/beacon.cpp")
     check(bool(commands) and "-pedantic -Wall -Wextra -Werror" in commands[0] and str(prefix / "include") in commands[0],
           f"find_package: the generated library compiles strictly against the installed headers: {commands}")
     described = run([str(prefix / "bin" / "worldc"), "describe", str(source / "beacon.world")])
     check("Rover.position.x" in described, f"the installed worldc runs: {described}")
+
+
+def check_fmu(fmu: Path, folder: Path) -> None:
+    """worldc_add_fmu's FMU: its binary, compiled by the build, loads, and its GUID is the model
+    description's (fmi2Instantiate checks it)."""
+    import ctypes
+    import xml.etree.ElementTree as ElementTree
+    import zipfile
+
+    if not fmu.is_file():
+        check(False, f"worldc_add_fmu: {fmu} was built")
+        return
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(folder)
+    description = ElementTree.parse(folder / "modelDescription.xml").getroot()
+    names = [v.get("name") for v in description.iter("ScalarVariable")]
+    check(names[:3] == ["Rover.position.x", "Rover.position.y", "Rover.position.z"] and "beacon_in_rover.x" in names,
+          f"worldc_add_fmu: the model description's variables: {names}")
+    library = ctypes.CDLL(str(folder / "binaries" / "linux64" / "beacon.so"))
+    library.fmi2GetVersion.restype = ctypes.c_char_p
+    library.fmi2Instantiate.restype = ctypes.c_void_p
+    check(library.fmi2GetVersion() == b"2.0", "worldc_add_fmu: the binary answers fmi2GetVersion")
+    instance = library.fmi2Instantiate(b"i", 1, description.get("guid").encode(), b"", None, 0, 0)
+    check(bool(instance), "worldc_add_fmu: the binary accepts the model description's GUID")
 
 
 def main(argv: list[str]) -> int:

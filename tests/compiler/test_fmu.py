@@ -239,6 +239,10 @@ def test_an_invalid_input_is_an_error_naming_the_frame_and_field_and_changes_not
         assert fmu.get(c, fmu.outputs) == fmu.get(reference, fmu.outputs), f"step {k} after the refused one"
     refs = (ctypes.c_uint * 1)(10 ** 6)
     assert fmu.library.fmi2SetReal(c, refs, 1, (ctypes.c_double * 1)(1.0)) == ERROR  # no such value reference
+    assert "no variable has that value reference" in fmu.messages[-1][1]
+    output = fmu.outputs[0]
+    assert fmu.set(c, {output: 1.0}) == ERROR and f"'{output}' is an output" in fmu.messages[-1][1]
+    assert fmu.get(c, fmu.outputs) == fmu.get(reference, fmu.outputs)  # nothing moved
     assert not fmu.instantiate("wrong", guid="{00000000-0000-0000-0000-000000000000}")
     assert "GUID" in fmu.messages[-1][1]
 

@@ -68,10 +68,11 @@ def test_rebuild_leaves_unchanged_files_untouched(example, tmp_path):
 
 
 @pytest.mark.compiles
-def test_generated_compiles_as_strict_cxx98(example, tmp_path):
+def test_generated_compiles_as_strict_cxx98(example):
     folder = ROOT / "generated" / example.stem
     for source in sorted(folder.glob("*.cpp")):
-        done = subprocess.run(CXX98 + ["-I", str(folder), "-c", str(source), "-o", str(tmp_path / (source.stem + ".o"))], capture_output=True, text=True)
+        # -fsyntax-only: the diagnostics of a compile at -O0, without its code (the C++ build compiles it)
+        done = subprocess.run(CXX98 + ["-I", str(folder), "-fsyntax-only", str(source)], capture_output=True, text=True)
         assert done.returncode == 0, done.stderr
 
 
