@@ -216,3 +216,8 @@ def test_orientation_reader_gives_the_orientation_columns(name):
     assert [Speller("w").expr(c.read) for c in columns] == _spell(reader, "r")
 
 
+
+
+def test_every_si_unit_has_its_base_units():
+    """An FMU's modelDescription.xml defines each unit of its variables in SI base units (emit/fmu.py)."""
+    assert set(units.SI_UNIT.values()) <= set(units.SI_BASE_UNITS)
