@@ -84,12 +84,11 @@ function(worldc_add_fmu target)
   set_target_properties(${target}_binary PROPERTIES OUTPUT_NAME ${name} PREFIX ""
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/worldc-fmu/binary)
   worldc_strict_cxx98(${target}_binary)
-  file(GLOB_RECURSE compiler_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
-  file(GLOB template_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/templates/*.j2)
+  _worldc_compiler_files(compiler_files)
   add_custom_command(
     OUTPUT ${fmu}
     COMMAND ${WORLDC_ROOT}/worldc fmu ${world} -o ${fmu} --binary $<TARGET_FILE:${target}_binary>
-    DEPENDS ${target}_binary ${world} ${compiler_files} ${template_files} ${WORLDC_ROOT}/dsl/world.lark
+    DEPENDS ${target}_binary ${world} ${compiler_files}
     COMMENT "worldc: packing the FMU of ${name} into ${ARG_OUTPUT}"
     VERBATIM)
   add_custom_target(${target} ALL DEPENDS ${fmu})
@@ -110,8 +109,7 @@ function(_worldc_world_library target world sources_count out flag)
   if(flag)
     list(APPEND byproducts ${out}/${name}_fmu.cpp)
   endif()
-  file(GLOB_RECURSE compiler_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
-  file(GLOB template_files CONFIGURE_DEPENDS ${WORLDC_ROOT}/templates/*.j2)
+  _worldc_compiler_files(compiler_files)
   # The stamp is the rule's output: the generated files are byproducts, whose times stay old when
   # their bytes do not change (so a touch of the .world recompiles nothing, and runs worldc once).
   set(stamp ${out}/${name}.stamp)
@@ -120,7 +118,7 @@ function(_worldc_world_library target world sources_count out flag)
     BYPRODUCTS ${byproducts}
     COMMAND ${WORLDC_ROOT}/worldc build ${world} -o ${out} --depfile ${out}/${name}.d --stamp ${stamp}
             --expect-name ${name} --sources ${sources_count} ${flag}
-    DEPENDS ${world} ${compiler_files} ${template_files} ${WORLDC_ROOT}/dsl/world.lark
+    DEPENDS ${world} ${compiler_files}
     DEPFILE ${out}/${name}.d
     COMMENT "worldc: generating ${name} from ${world}"
     VERBATIM)
@@ -129,4 +127,12 @@ function(_worldc_world_library target world sources_count out flag)
   target_include_directories(${target} PUBLIC ${out})
   target_link_libraries(${target} PUBLIC worldc::runtime)
   worldc_strict_cxx98(${target})
+endfunction()
+
+# _worldc_compiler_files(VAR): what generated code is made of besides the .world: the compiler's
+# sources, the templates and the grammar.
+function(_worldc_compiler_files var)
+  file(GLOB_RECURSE python CONFIGURE_DEPENDS ${WORLDC_ROOT}/compiler/*.py)
+  file(GLOB templates CONFIGURE_DEPENDS ${WORLDC_ROOT}/templates/*.j2)
+  set(${var} ${python} ${templates} ${WORLDC_ROOT}/dsl/world.lark PARENT_SCOPE)
 endfunction()

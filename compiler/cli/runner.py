@@ -105,7 +105,7 @@ def runtime_archive() -> Path:
             raise EnvironmentFailure("'ar' not found (install Debian's binutils)")
         flags = _compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include()]
         commands = [flags + ["-c", str(source), "-o", str(work / (source.stem + ".o"))]
-                    for source in files if source.suffix == ".cpp"]
+                    for source in files if source.parent == RUNTIME / "src" and source.suffix == ".cpp"]
         headers = sorted(str(p.relative_to(RUNTIME / "include")) for p in files if p.suffix == ".hpp")
         (work / PRECOMPILED).write_text("".join(f"#include <{h}>\n" for h in headers))
         header = flags + ["-x", "c++-header", str(work / PRECOMPILED), "-o", str(work / (PRECOMPILED + ".gch"))]
@@ -135,22 +135,24 @@ def build_program(world_plan) -> Path:
     def build(work: Path) -> None:
         emit.write_files(work, files)
         sources = [str(work / name) for name in sorted(files) if name.endswith(".cpp")]
-        # -include the runtime's headers first: the compiler reads their precompiled form (or, should it
-        # refuse it, the text: the same program, compiled slower).
-        _run_compiler(_compile_command() + ["-I", str(work), "-I", str(RUNTIME / "include"), "-isystem", eigen_include(),
-                                            "-include", str(archive.parent / PRECOMPILED),
-                                            *sources, str(archive), "-o", str(work / "world")])
+        _run_compiler(_world_command(work, archive) + [*sources, str(archive), "-o", str(work / "world")])
 
     _atomic_folder(folder, build)
     return program
 
 
+def _world_command(include: Path, archive: Path) -> list[str]:
+    """The compile of a world's sources against the cached runtime: the archive's flags, and its
+    precompiled header included first (should the compiler refuse it, it reads the text: the same
+    program, compiled slower)."""
+    return _compile_command() + ["-I", str(include), "-I", str(RUNTIME / "include"), "-isystem", eigen_include(),
+                                 "-include", str(archive.parent / PRECOMPILED)]
+
+
 def compile_shared(sources: list[str], include: Path, archive: Path, output: Path) -> None:
-    """A shared library of sources and the runtime archive (an FMU's binary), as the worldc run programs are
-    compiled, with the runtime's precompiled header."""
-    _run_compiler(_compile_command() + ["-shared", "-I", str(include), "-I", str(RUNTIME / "include"),
-                                        "-isystem", eigen_include(), "-include", str(archive.parent / PRECOMPILED),
-                                        *sources, str(archive), "-o", str(output)])
+    """A shared library of sources and the runtime archive (an FMU's binary), compiled as a worldc run
+    program is."""
+    _run_compiler(_world_command(include, archive) + ["-shared", *sources, str(archive), "-o", str(output)])
 
 
 def check_paths(inputs: Path, output: Path | None) -> None:

@@ -81,13 +81,12 @@ def fmu_files(plan, world_files: dict[str, str], runtime_sources: list[str]) -> 
     unit_list = tuple(Unit(u, tuple(sorted(units.SI_BASE_UNITS[u].items()))) for u in used)
     source = f"{plan.namespace}_fmu.cpp"
     sources = tuple(sorted(n for n in world_files if n.endswith(".cpp"))) + (source,) + tuple(runtime_sources)
-    # The GUID identifies the variables and the code: hash them (with a placeholder where the GUID goes).
+    # The GUID identifies the variables and the code: hash the description (with a placeholder where the
+    # GUID goes) and the world's files (the FMU part follows from the same plan).
     draft = Description(plan.world, "", f"worldc world {plan.world} ({plan.source_path})", variables, unit_list, sources)
-    content = render("modelDescription.xml.j2", plan=draft) + "".join(world_files[n] for n in sorted(world_files))
+    guid = _guid(render("modelDescription.xml.j2", plan=draft) + "".join(world_files[n] for n in sorted(world_files)))
     driver = printed.driver(plan)
     names = [v.name for v in variables]
-    content += render("fmu.cpp.j2", plan=driver, guid="", names=names)
-    guid = _guid(content)
     description = Description(draft.model, guid, draft.description, variables, unit_list, sources)
     return {source: render("fmu.cpp.j2", plan=driver, guid=guid, names=names),
             "modelDescription.xml": render("modelDescription.xml.j2", plan=description)}

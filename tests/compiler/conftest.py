@@ -27,10 +27,9 @@ CXX98 = ["g++", "-std=c++98", "-pedantic", "-Wall", "-Wextra", "-Werror", "-I", 
 # the quick selection cannot drift.
 COMPILERS = frozenset({"g++", "clang++", "c++", "gcc", "cc", "clang"})
 _compilers_seen: list[str] = []
-_original_popen = subprocess.Popen
 
 
-class _WatchedPopen(_original_popen):
+class _WatchedPopen(subprocess.Popen):
     """subprocess.Popen that notes each compiler or `worldc run` it starts."""
 
     def __init__(self, args, *rest, **options):
