@@ -21,6 +21,7 @@ install(DIRECTORY compiler DESTINATION ${WORLDC_INSTALL_DATADIR}
 install(DIRECTORY templates DESTINATION ${WORLDC_INSTALL_DATADIR})
 install(FILES dsl/world.lark DESTINATION ${WORLDC_INSTALL_DATADIR}/dsl)
 install(DIRECTORY runtime/include runtime/src runtime/fmi2 DESTINATION ${WORLDC_INSTALL_DATADIR}/runtime)
+install(DIRECTORY cmake/toolchains DESTINATION ${WORLDC_INSTALL_DATADIR}/cmake)  # examples for cross builds
 
 # bin/worldc finds share/worldc relative to itself: the prefix can move.
 file(RELATIVE_PATH bin_to_data /${CMAKE_INSTALL_BINDIR} /${WORLDC_INSTALL_DATADIR})

@@ -35,12 +35,18 @@ set(WORLDC_ROOT ${WORLDC_ROOT} CACHE INTERNAL "worldc's launcher, compiler, temp
 # The flags every runtime and generated translation unit must pass (the C++98 promise): a cache
 # entry, so that worldc_add_world sees it from any folder of the user's project.
 set(WORLDC_STRICT_FLAGS -pedantic -Wall -Wextra -Werror CACHE INTERNAL "worldc's strict warning flags")
+# IEEE-754 double arithmetic as written: GCC and Clang would fuse a*b + c into one rounding wherever the
+# processor has fused multiply-adds (aarch64, x86-64 with -march=haswell), and the results would depend
+# on the processor (docs/cross-platform.md). `worldc run` compiles with the same flag.
+set(WORLDC_FP_FLAGS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>
+  CACHE INTERNAL "worldc's floating-point flags")
 
-# worldc_strict_cxx98(TARGET): TARGET compiles as C++98 with the strict flags, whatever standard the
-# project around it sets (CMAKE_CXX_STANDARD would otherwise come after a plain -std=c++98).
+# worldc_strict_cxx98(TARGET): TARGET compiles as C++98 with the strict and floating-point flags,
+# whatever standard the project around it sets (CMAKE_CXX_STANDARD would otherwise come after a plain
+# -std=c++98).
 function(worldc_strict_cxx98 target)
   set_target_properties(${target} PROPERTIES CXX_STANDARD 98 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-  target_compile_options(${target} PRIVATE ${WORLDC_STRICT_FLAGS})
+  target_compile_options(${target} PRIVATE ${WORLDC_STRICT_FLAGS} ${WORLDC_FP_FLAGS})
 endfunction()
 
 if(NOT TARGET worldc::runtime)  # this file alone: the runtime from the source tree

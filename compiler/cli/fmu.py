@@ -20,8 +20,11 @@ RUNTIME_SOURCES = "worldc_runtime"  # the runtime's .cpp files, in sources/
 FMI_FUNCTIONS = runner.RUNTIME / "fmi2" / "fmi2_functions.cpp"
 BUILD_NOTE = """Rebuild {model}.so from these sources (C++98, Eigen 3.4 headers on the include path):
 
-    c++ -std=c++98 -O2 -fPIC -shared -I . -isystem /usr/include/eigen3 \\
+    c++ -std=c++98 -O2 -ffp-contract=off -fPIC -shared -I . -isystem /usr/include/eigen3 \\
         {sources} -o {model}.so
+
+-ffp-contract=off keeps the results those of every other processor (no fused multiply-adds); on
+32-bit x86, add -msse2 -mfpmath=sse -DEIGEN_DONT_VECTORIZE (no x87 arithmetic).
 
 The FMI 2.0 functions are in {runtime}/fmi2_functions.cpp; the world's part in {model}_fmu.cpp.
 """

@@ -43,9 +43,16 @@ def cache_root() -> Path:
     return Path(base) / "worldc"
 
 
+# How the runtime and every generated world compile (cmake/worldc.cmake says the same): C++98 with the
+# strict warnings, and IEEE-754 double arithmetic as written. -ffp-contract=off: GCC and Clang would
+# otherwise fuse a*b + c into one rounding wherever the processor has fused multiply-adds (aarch64,
+# x86-64 with -march=haswell), and the results would depend on the processor (docs/cross-platform.md).
+COMPILE_FLAGS = ["-std=c++98", "-O2", "-ffp-contract=off", "-pedantic", "-Wall", "-Wextra", "-Werror"]
+
+
 def _compile_command() -> list[str]:
     # -fPIC: the runtime archive also goes into FMUs' shared libraries (worldc fmu).
-    return [compiler(), "-std=c++98", "-O2", "-fPIC", "-pedantic", "-Wall", "-Wextra", "-Werror"]
+    return [compiler(), *COMPILE_FLAGS, "-fPIC"]
 
 
 def _atomic_folder(folder: Path, build) -> None:

@@ -2,11 +2,12 @@
 build folder each time (ctest runs this; it takes WORLDC_SOURCE and a scratch folder):
 
 - add_subdirectory: only the runtime and the user's targets are built (no test or example target);
-  the generated library and the runtime compile with -std=c++98 and the strict flags, though the user's
-  project is C++17; the program prints the world's numbers. Then the regeneration rules: a second build
-  runs nothing; a touch of the .world recompiles nothing and leaves the generated files untouched, and
-  the build after it runs nothing; an edit regenerates once and the program prints the new numbers; an
-  edit that leaves the header's bytes as they were regenerates once, and the build after it runs nothing.
+  the generated library and the runtime compile with -std=c++98, the strict flags and -ffp-contract=off
+  (docs/cross-platform.md), though the user's project is C++17; the program prints the world's
+  numbers. Then the regeneration rules: a second build runs nothing; a touch of the .world recompiles
+  nothing and leaves the generated files untouched, and the build after it runs nothing; an edit
+  regenerates once and the program prints the new numbers; an edit that leaves the header's bytes as
+  they were regenerates once, and the build after it runs nothing.
 - include(cmake/worldc.cmake) alone: it configures, and the world's library compiles strictly.
 - find_package: worldc configured alone, built and installed (cmake --install) into a prefix; the
   project finds it there; the installed `worldc` describes the world; worldc_add_fmu builds an FMU whose
@@ -26,6 +27,7 @@ from pathlib import Path
 failures: list[str] = []
 CONSUMER = Path(__file__).resolve().parent / "consumer"
 GENERATING = "worldc: generating beacon"
+BEACON = [-9.0, -18.0, -27.0]  # main.cpp's rover at (10, 20, 30) m sees the mast at (1, 2, 3) m
 
 
 def check(condition: bool, message: str) -> None:
@@ -87,11 +89,12 @@ def subdirectory(worldc: Path, work: Path) -> None:
     check(not extra, f"add_subdirectory builds only what the user needs, but has {extra}")
     first = build(folder)
     check(GENERATING in first, "the first build generates the world")
-    check(numbers(folder) == [-9.0, -18.0, -27.0], f"the program prints the world's numbers: {numbers(folder)}")
+    check(numbers(folder) == BEACON, f"the program prints the world's numbers: {numbers(folder)}")
     for unit in ("worldc/beacon/beacon.cpp", "runtime/src/geodesy.cpp"):
         commands = compiled(folder, unit)
-        check(bool(commands) and all("-std=c++98" in c and "-pedantic -Wall -Wextra -Werror" in c for c in commands),
-              f"{unit} compiles as strict C++98 in the user's C++17 project: {commands}")
+        check(bool(commands) and all("-std=c++98" in c and "-pedantic -Wall -Wextra -Werror" in c and "-ffp-contract=off" in c
+                                     for c in commands),
+              f"{unit} compiles as strict C++98 without contraction in the user's C++17 project: {commands}")
     check(all("-std=c++98" not in c for c in compiled(folder, "main.cpp")), "the user's own code keeps its standard")
 
     again = build(folder)
@@ -146,12 +149,13 @@ def package(worldc: Path, work: Path) -> None:
     configure(source, folder, f"-DCMAKE_PREFIX_PATH={prefix}", "-DCONSUMER_FMU=ON")
     first = build(folder)
     check(GENERATING in first, "find_package: the installed compiler generates the world")
-    check(numbers(folder) == [-9.0, -18.0, -27.0], f"find_package: the program runs: {numbers(folder)}")
+    check(numbers(folder) == BEACON, f"find_package: the program runs: {numbers(folder)}")
     check_fmu(folder / "beacon.fmu", work / "fmu")
     again = build(folder)
     check("packing the FMU" not in again and "Building CXX" not in again, f"worldc_add_fmu: a second build runs nothing:\n{again}")
     commands = compiled(folder, "worldc/beacon/beacon.cpp")
-    check(bool(commands) and "-pedantic -Wall -Wextra -Werror" in commands[0] and str(prefix / "include") in commands[0],
+    check(bool(commands) and "-pedantic -Wall -Wextra -Werror" in commands[0] and "-ffp-contract=off" in commands[0]
+          and str(prefix / "include") in commands[0],
           f"find_package: the generated library compiles strictly against the installed headers: {commands}")
     described = run([str(prefix / "bin" / "worldc"), "describe", str(source / "beacon.world")])
     check("Rover.position.x" in described, f"the installed worldc runs: {described}")
