@@ -23,17 +23,38 @@ esac
 jobs=$(nproc 2>/dev/null || echo 2)
 start=$(date +%s)
 at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: docs/test-time.md
-$quick || .ci/setup-debian --tests
+# Packages in two steps: what the C++ build needs, then, while it builds, the rest.
+$quick || .ci/setup-debian --tests-build
 
 mkdir -p build
 log=build/sanitize.log
+outside_log=build/outside.log
+ready=build/.packages-present
+rm -f "$ready"
 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Release -DWORLDC_SANITIZE=address,undefined \
   -DCMAKE_CXX_FLAGS_RELEASE=-Og >"$log" 2>&1 || { cat "$log"; exit 1; }
-# The build runs at low priority in the background while pytest, which keeps one core busy, runs in
-# the foreground; its output goes to the log, shown if it fails.
+# The build runs at low priority in the background while the rest installs and pytest, which keeps
+# one core busy, runs in the foreground; its output goes to the log, shown if it fails. After it, in
+# the same lane: the tests that need neither the build nor pytest (the outside project of tests/cmake,
+# built from scratch three times, and the other processors of tests/cross), once every package is
+# present. Exit status of the lane: 1 the build failed, 2 those tests failed.
 at "the C++ tests build in the background"
-(status=0; nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=$?; at "C++ build done" >>"$log"; exit $status) &
-build=$!
+(
+  status=0
+  nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=1
+  at "C++ build done" >>"$log"
+  if ! $quick; then
+    while [ ! -e "$ready" ] && kill -0 $$ 2>/dev/null; do sleep 1; done
+    at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
+    nice -n 10 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 ||
+      status=$((status + 2))
+    at "outside-project and other-processor tests done" >>"$outside_log"
+  fi
+  exit $status
+) &
+lane=$!
+$quick || .ci/setup-debian --tests --no-update
+touch "$ready"
 
 failed=""
 if $quick; then
@@ -48,16 +69,22 @@ else
 fi
 
 at "C++ tests (sanitizers), once the build is done"
-if $quick; then
-  # the outside project built from scratch three times (tests/cmake), the other processors (tests/cross)
-  set -- -LE "fresh-build|cross"
-fi
-if wait "$build"; then
-  tail -n 1 "$log"
-  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" "$@" || failed="$failed ctest"
-else
+lane_status=0
+wait "$lane" || lane_status=$?
+if [ $((lane_status % 2)) = 1 ]; then
   tail -n 60 "$log"
   failed="$failed C++-build"
+else
+  tail -n 1 "$log"
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "fresh-build|cross" || failed="$failed ctest"
+fi
+if ! $quick; then
+  if [ $((lane_status / 2)) = 1 ]; then
+    cat "$outside_log"
+    failed="$failed outside-project-or-cross"
+  else
+    grep -E "^== |tests passed|Test +#" "$outside_log" || true
+  fi
 fi
 at "done"
 if [ -n "$failed" ]; then

@@ -21,8 +21,8 @@ processor's cos() moves them by more than 1e-12 of themselves. A processor that 
 differs (the comparison can tell); --unity compiles each program as one translation unit (the same
 code, a third of the compile time; the results are the same bits on x86-64). Exit 1 with the
 differing targets and columns, 0 when every target agrees. tests/cross/run.sh installs the compilers
-and runs every target and the findings; tests/run.sh runs armhf, x86-64 clang++ without exceptions and
-RTTI, and x86-64 with fused multiply-adds as the control (ctest cross.refueling).
+and runs every target and the findings; tests/run.sh runs armhf and x86-64 clang++ without exceptions
+and RTTI for -march=haswell, with x86-64 g++'s fused multiply-adds as the control (ctest cross.refueling).
 """
 from __future__ import annotations
 
@@ -60,6 +60,9 @@ TARGETS = {
     # A desktop's -march=native: AVX2 and fused multiply-adds, which worldc's -ffp-contract=off leaves
     # unused for a*b + c (under qemu, which emulates them, whatever the machine has).
     "x86-64 g++ -march=haswell (qemu)": ("g++", ["-static", "-march=haswell"], ["qemu-x86_64", "-cpu", "max"]),
+    # All three at once, for tests/run.sh: the other compiler, a real-time target's flags, FMA hardware.
+    "x86-64 clang++ -fno-exceptions -fno-rtti -march=haswell (qemu)":
+        ("clang++", ["-static", "-fno-exceptions", "-fno-rtti", "-march=haswell"], ["qemu-x86_64", "-cpu", "max"]),
     "i386 g++ SSE2 (qemu)": ("g++", [*I386, *I386_SSE2], ["qemu-i386"]),
     "aarch64 g++ (qemu)": ("aarch64-linux-gnu-g++", ["-static"], ["qemu-aarch64"]),
     "armhf g++ (qemu)": ("arm-linux-gnueabihf-g++", ["-static"], ["qemu-arm"]),
