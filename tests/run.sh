@@ -23,38 +23,51 @@ esac
 jobs=$(nproc 2>/dev/null || echo 2)
 start=$(date +%s)
 at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: docs/test-time.md
-# Packages in two steps: what the C++ build needs, then, while it builds, the rest.
-$quick || .ci/setup-debian --tests-build
+# Packages in two steps: what the C++ build and pytest need, then the rest while they run.
+$quick || .ci/setup-debian --tests-first
 
 mkdir -p build
 log=build/sanitize.log
 outside_log=build/outside.log
-ready=build/.packages-present
-rm -f "$ready"
+packages_log=build/packages.log
+# Written when the rest of the packages is present (with apt's exit status) and when the C++ build is
+# done (with its status).
+packages=build/.packages-status
+built=build/.build-status
+rm -f "$packages" "$built"
+# wait_for FILE PID: until FILE exists, or PID (its writer) is gone; then FILE's status, 1 without it.
+wait_for() {
+  while [ ! -e "$1" ] && kill -0 "$2" 2>/dev/null; do sleep 1; done
+  [ -e "$1" ] && return "$(cat "$1")"
+  return 1
+}
 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Release -DWORLDC_SANITIZE=address,undefined \
   -DCMAKE_CXX_FLAGS_RELEASE=-Og >"$log" 2>&1 || { cat "$log"; exit 1; }
-# The build runs at low priority in the background while the rest installs and pytest, which keeps
-# one core busy, runs in the foreground; its output goes to the log, shown if it fails. After it, in
-# the same lane: the tests that need neither the build nor pytest (the outside project of tests/cmake,
-# built from scratch three times, and the other processors of tests/cross), once every package is
-# present. Exit status of the lane: 1 the build failed, 2 those tests failed.
+if $quick; then
+  echo 0 >"$packages"
+  installer=$$
+else
+  (status=0; .ci/setup-debian --tests --no-update >"$packages_log" 2>&1 || status=$?; echo "$status" >"$packages") &
+  installer=$!
+fi
+# The build runs at low priority in the background while pytest, which keeps one core busy, runs in
+# the foreground; its output goes to the log, shown if it fails. After it, in the same lane: the
+# tests that need neither the build nor pytest (the outside project of tests/cmake, built from
+# scratch three times, and the other processors of tests/cross), once every package is present.
 at "the C++ tests build in the background"
 (
   status=0
   nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=1
+  echo "$status" >"$built"
   at "C++ build done" >>"$log"
   if ! $quick; then
-    while [ ! -e "$ready" ] && kill -0 $$ 2>/dev/null; do sleep 1; done
+    wait_for "$packages" "$installer" || exit 1
     at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
-    nice -n 10 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 ||
-      status=$((status + 2))
+    nice -n 10 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
     at "outside-project and other-processor tests done" >>"$outside_log"
   fi
-  exit $status
 ) &
 lane=$!
-$quick || .ci/setup-debian --tests --no-update
-touch "$ready"
 
 failed=""
 if $quick; then
@@ -62,28 +75,30 @@ if $quick; then
   at "compiler tests that compile no C++ (pytest), while the C++ tests build"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
 else
-  at "compiler tests (pytest), while the C++ tests build"
+  at "compiler tests (pytest), while the C++ tests build and the rest of the packages installs"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/compiler || failed="$failed pytest"
   at "fuzz sample (docs/reliability.md)"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/fuzz || failed="$failed fuzz"
 fi
 
 at "C++ tests (sanitizers), once the build is done"
-lane_status=0
-wait "$lane" || lane_status=$?
-if [ $((lane_status % 2)) = 1 ]; then
-  tail -n 60 "$log"
-  failed="$failed C++-build"
-else
+if ! wait_for "$packages" "$installer"; then
+  cat "$packages_log" 2>/dev/null || true
+  failed="$failed packages"
+elif wait_for "$built" "$lane"; then
   tail -n 1 "$log"
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "fresh-build|cross" || failed="$failed ctest"
+else
+  tail -n 60 "$log"
+  failed="$failed C++-build"
 fi
 if ! $quick; then
-  if [ $((lane_status / 2)) = 1 ]; then
-    cat "$outside_log"
-    failed="$failed outside-project-or-cross"
+  at "waiting for the outside-project and other-processor tests"
+  if wait "$lane"; then
+    grep -E "^== |tests passed" "$outside_log" || true
   else
-    grep -E "^== |tests passed|Test +#" "$outside_log" || true
+    cat "$outside_log" 2>/dev/null || true
+    failed="$failed outside-project-or-cross"
   fi
 fi
 at "done"

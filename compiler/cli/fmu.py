@@ -44,6 +44,14 @@ def check_output(output: Path) -> None:
     emit.check_file(output)
 
 
+def without_variables(world_plan) -> str | None:
+    """Why the world has no FMU, or None: FMI 2.0's schema wants at least one ScalarVariable."""
+    if emit.described_columns(world_plan):
+        return None
+    return (f"world '{world_plan.world}' has no input and no query, and an FMU has at least one variable "
+            "(FMI 2.0): declare an input or a query")
+
+
 def fmu_files(world_plan, world_files: dict[str, str]) -> dict[str, str]:
     """The FMU's generated files beside the world's: NAME_fmu.cpp and modelDescription.xml."""
     return emit.fmu_files(world_plan, world_files, _runtime_files()[1])

@@ -312,3 +312,16 @@ def test_a_bad_output_name_or_world_changes_nothing(tmp_path, cache):
     (tmp_path / "bad.world").write_text("world bad\nframe A : Nowhere\n")
     done = run_worldc("fmu", str(tmp_path / "bad.world"), "-o", str(tmp_path / "bad.fmu"), env=cache)
     assert done.returncode == 1 and "bad.world:2:" in done.stderr and not (tmp_path / "bad.fmu").exists()
+
+
+def test_a_world_without_variables_has_no_fmu(tmp_path):
+    """FMI 2.0's schema wants at least one ScalarVariable (and a Unit in a UnitDefinitions): a world of
+    frames only was packed into an FMU that no importer validates. Now both ways refuse it, writing nothing."""
+    (tmp_path / "bare.world").write_text("world bare\n\nframe A : RootFrame\nframe B : A\n    position cartesian (1, 2, 3) m\n")
+    done = run_worldc("fmu", str(tmp_path / "bare.world"), "-o", str(tmp_path / "bare.fmu"))
+    assert done.returncode == 1 and not (tmp_path / "bare.fmu").exists()
+    assert done.stderr == (f"{tmp_path / 'bare.world'}: error: world 'bare' has no input and no query, and an FMU has at "
+                           "least one variable (FMI 2.0): declare an input or a query\n")
+    done = run_worldc("build", "--fmu", str(tmp_path / "bare.world"), "-o", str(tmp_path / "out"))
+    assert done.returncode == 1 and "an FMU has at least one variable" in done.stderr and not (tmp_path / "out").exists()
+    assert run_worldc("build", str(tmp_path / "bare.world"), "-o", str(tmp_path / "out")).returncode == 0  # a world still
