@@ -2,6 +2,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The runtime in one translation unit in the tests' build: Eigen parsed once instead of once per
+# source. Compiled file by file, as users' builds do, in `worldc run`'s archive (the compiler tests)
+# and in the outside project of tests/cmake. The sources that may use the heap stay objects of their
+# own, for runtime_no_heap_no_mutable_state (tests/runtime), which reads the symbols of each object.
+set_target_properties(worldc_runtime PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+set_source_files_properties(
+  ${PROJECT_SOURCE_DIR}/runtime/src/aero_lifting_line.cpp ${PROJECT_SOURCE_DIR}/runtime/src/csv_driver.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/status_text.cpp
+  TARGET_DIRECTORY worldc_runtime PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # One precompiled header for every C++17 test executable (worldc_use_test_pch): the heavy headers
 # they all include (GoogleTest, Eigen, the standard library), parsed once per build instead of once
 # per test source. Every test target has the same flags as this one (C++17, the build type's and the

@@ -35,6 +35,8 @@ packages_log=build/packages.log
 packages=build/.packages-status
 built=build/.build-status
 rm -f "$packages" "$built"
+# put STATUS FILE: FILE holds STATUS, whole (written aside, then renamed), for wait_for.
+put() { echo "$1" >"$2.part" && mv "$2.part" "$2"; }
 # wait_for FILE PID: until FILE exists, or PID (its writer) is gone; then FILE's status, 1 without it.
 wait_for() {
   while [ ! -e "$1" ] && kill -0 "$2" 2>/dev/null; do sleep 1; done
@@ -44,30 +46,33 @@ wait_for() {
 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Release -DWORLDC_SANITIZE=address,undefined \
   -DCMAKE_CXX_FLAGS_RELEASE=-Og >"$log" 2>&1 || { cat "$log"; exit 1; }
 if $quick; then
-  echo 0 >"$packages"
+  put 0 "$packages"
   installer=$$
 else
-  (status=0; .ci/setup-debian --tests --no-update >"$packages_log" 2>&1 || status=$?; echo "$status" >"$packages") &
+  (status=0; .ci/setup-debian --tests --no-update >"$packages_log" 2>&1 || status=$?; put "$status" "$packages") &
   installer=$!
 fi
 # The build runs at low priority in the background while pytest, which keeps one core busy, runs in
-# the foreground; its output goes to the log, shown if it fails. After it, in the same lane: the
-# tests that need neither the build nor pytest (the outside project of tests/cmake, built from
-# scratch three times, and the other processors of tests/cross), once every package is present.
+# the foreground; its output goes to the log, shown if it fails. Beside them, once every package is
+# present: the tests that need neither the build nor pytest (the outside project of tests/cmake, built
+# from scratch three times, and the other processors of tests/cross).
 at "the C++ tests build in the background"
 (
   status=0
   nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=1
-  echo "$status" >"$built"
+  put "$status" "$built"
   at "C++ build done" >>"$log"
-  if ! $quick; then
+) &
+lane=$!
+if ! $quick; then
+  (
     wait_for "$packages" "$installer" || exit 1
     at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
     nice -n 10 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
     at "outside-project and other-processor tests done" >>"$outside_log"
-  fi
-) &
-lane=$!
+  ) &
+  outside=$!
+fi
 
 failed=""
 if $quick; then
@@ -94,7 +99,7 @@ else
 fi
 if ! $quick; then
   at "waiting for the outside-project and other-processor tests"
-  if wait "$lane"; then
+  if wait "$outside"; then
     grep -E "^== |tests passed" "$outside_log" || true
   else
     cat "$outside_log" 2>/dev/null || true

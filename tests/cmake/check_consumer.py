@@ -9,9 +9,9 @@ build folder each time (ctest runs this; it takes WORLDC_SOURCE and a scratch fo
   regenerates once and the program prints the new numbers; an edit that leaves the header's bytes as
   they were regenerates once, and the build after it runs nothing.
 - include(cmake/worldc.cmake) alone: it configures, and the world's library compiles strictly.
-- find_package: worldc configured alone, built and installed (cmake --install) into a prefix; the
-  project finds it there; the installed `worldc` describes the world; worldc_add_fmu builds an FMU whose
-  binary loads and takes its model description's GUID, and a second build runs nothing.
+- find_package: worldc configured alone (a unity build), built and installed (cmake --install) into a
+  prefix; the project finds it there; the installed `worldc` describes the world; worldc_add_fmu builds
+  an FMU whose binary loads and takes its model description's GUID, and a second build runs nothing.
 
 Exit 1 with the failed checks listed, 0 when all pass.
 """
@@ -139,7 +139,9 @@ def include_alone(worldc: Path, work: Path) -> None:
 
 def package(worldc: Path, work: Path) -> None:
     prefix = work / "prefix"
-    configure(worldc, work / "worldc-build", "-DWORLDC_BUILD_TESTS=OFF", "-DWORLDC_BUILD_EXAMPLES=OFF")
+    # CMAKE_UNITY_BUILD: a user's option that the runtime supports (its sources share no file-scope name),
+    # and a third of its compile time here.
+    configure(worldc, work / "worldc-build", "-DWORLDC_BUILD_TESTS=OFF", "-DWORLDC_BUILD_EXAMPLES=OFF", "-DCMAKE_UNITY_BUILD=ON")
     build(work / "worldc-build")
     run(["cmake", "--install", str(work / "worldc-build"), "--prefix", str(prefix)])
     for path in ("bin/worldc", "include/worldc/geodesy.hpp", "lib/libworldc_runtime.a", "lib/cmake/worldc/worldcConfig.cmake",

@@ -35,7 +35,9 @@ def main(argv: list[str]) -> int:
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     source, folder = consumer.fresh_copy(work, "consumer"), work / "build"
-    consumer.configure(source, folder, f"-DWORLDC_SOURCE={ROOT}", f"-DCMAKE_TOOLCHAIN_FILE={toolchain}")
+    # CMAKE_UNITY_BUILD: the runtime as one unit, a third of its compile time (check_consumer.py builds it
+    # file by file).
+    consumer.configure(source, folder, f"-DWORLDC_SOURCE={ROOT}", f"-DCMAKE_TOOLCHAIN_FILE={toolchain}", "-DCMAKE_UNITY_BUILD=ON")
     consumer.build(folder, "--target", "consumer")
     program = folder / "consumer"
     header = program.read_bytes()[:20]
