@@ -54,8 +54,9 @@ else
 fi
 # The build runs at low priority in the background while pytest, which keeps one core busy, runs in
 # the foreground; its output goes to the log, shown if it fails. Beside them, once every package is
-# present: the tests that need neither the build nor pytest (the outside project of tests/cmake, built
-# from scratch three times, and the other processors of tests/cross).
+# present and at the lowest priority (the last tests wait for the build, not for these): the tests
+# that need neither the build nor pytest (the outside project of tests/cmake, built from scratch three
+# times, and the other processors of tests/cross).
 at "the C++ tests build in the background"
 (
   status=0
@@ -68,7 +69,7 @@ if ! $quick; then
   (
     wait_for "$packages" "$installer" || exit 1
     at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
-    nice -n 10 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
     at "outside-project and other-processor tests done" >>"$outside_log"
   ) &
   outside=$!

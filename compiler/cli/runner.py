@@ -111,12 +111,21 @@ def runtime_archive() -> Path:
         if ar is None:
             raise EnvironmentFailure("'ar' not found (install Debian's binutils)")
         flags = _compile_command() + ["-I", str(RUNTIME / "include"), "-isystem", eigen_include()]
-        commands = [flags + ["-c", str(source), "-o", str(work / (source.stem + ".o"))]
-                    for source in files if source.parent == RUNTIME / "src" and source.suffix == ".cpp"]
+        sources = [source for source in files if source.parent == RUNTIME / "src" and source.suffix == ".cpp"]
+        # The sources in one unit per core but the one that compiles the precompiled header: Eigen is
+        # parsed once per unit instead of once per source (the runtime's sources share no file-scope
+        # name), and the units compile at once. Largest first, each to the smallest unit so far.
+        units: list[list[Path]] = [[] for _ in range(max(1, min(len(sources), (os.cpu_count() or 2) - 1)))]
+        for source in sorted(sources, key=lambda p: (-p.stat().st_size, p.name)):
+            min(units, key=lambda u: sum(p.stat().st_size for p in u)).append(source)
+        commands = []
+        for k, unit in enumerate(units):
+            (work / f"runtime_{k}.cpp").write_text("".join(f'#include "{p}"\n' for p in sorted(unit)))
+            commands.append(flags + ["-c", str(work / f"runtime_{k}.cpp"), "-o", str(work / f"runtime_{k}.o")])
         headers = sorted(str(p.relative_to(RUNTIME / "include")) for p in files if p.suffix == ".hpp")
         (work / PRECOMPILED).write_text("".join(f"#include <{h}>\n" for h in headers))
         header = flags + ["-x", "c++-header", str(work / PRECOMPILED), "-o", str(work / (PRECOMPILED + ".gch"))]
-        # One compiler per core: the sources are independent (list() re-raises the first failure).
+        # One compiler per core (list() re-raises the first failure).
         with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
             list(pool.map(_run_compiler, [header] + commands))
         _run_compiler([ar, "rcs", str(work / "libworldc_runtime.a"), *(command[-1] for command in commands)])

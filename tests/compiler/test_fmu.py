@@ -300,10 +300,15 @@ def test_model_description_follows_the_standard(world, fmus):
     assert all((unpacked / f).is_file() for f in files) and f"{world.stem}_fmu.cpp" in files
 
 
-def test_the_fmu_is_the_same_bytes_every_time(tmp_path, cache):
+def test_the_fmu_is_the_same_bytes_every_time(tmp_path, fmus, cache):
+    """Packed again around the binary that `worldc fmu` compiled for the fixture (--binary, as
+    worldc_add_fmu packs), the archive is the fixture's, byte for byte: the description, the sources,
+    the note and the zip's entries are the same every time (the compiler's own output is g++'s)."""
+    built = Path(fmus["uav_camera"].library._name)
     for name in ("a.fmu", "b.fmu"):
-        assert run_worldc("fmu", str(UAV), "-o", str(tmp_path / name), env=cache).returncode == 0
-    assert (tmp_path / "a.fmu").read_bytes() == (tmp_path / "b.fmu").read_bytes()
+        assert run_worldc("fmu", str(UAV), "-o", str(tmp_path / name), "--binary", str(built), env=cache).returncode == 0
+    first = built.parents[3] / "uav_camera.fmu"
+    assert (tmp_path / "a.fmu").read_bytes() == (tmp_path / "b.fmu").read_bytes() == first.read_bytes()
 
 
 def test_a_bad_output_name_or_world_changes_nothing(tmp_path, cache):
