@@ -101,7 +101,7 @@ fi
 if ! $quick; then
   at "waiting for the outside-project and other-processor tests"
   if wait "$outside"; then
-    grep -E "^== |tests passed" "$outside_log" || true
+    grep -E "^== |Test +#|tests passed" "$outside_log" || true
   else
     cat "$outside_log" 2>/dev/null || true
     failed="$failed outside-project-or-cross"
