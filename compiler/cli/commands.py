@@ -93,8 +93,9 @@ def command_build(args) -> int:
     files = emit.emit_world(world_plan)
     if args.fmu:  # the world's part of its FMU, for a build system that compiles the FMU (worldc_add_fmu)
         from . import fmu
-        if fmu.without_variables(world_plan):
-            print(f"{args.file}: error: {fmu.without_variables(world_plan)}", file=sys.stderr)
+        refusal = fmu.without_variables(world_plan)
+        if refusal:
+            print(f"{args.file}: error: {refusal}", file=sys.stderr)
             return EXIT_USER
         source = f"{world_plan.namespace}_fmu.cpp"
         files[source] = fmu.fmu_files(world_plan, files)[source]
@@ -175,8 +176,9 @@ def command_fmu(args) -> int:
     world_plan = _plan(args.file)
     if world_plan is None:
         return EXIT_USER
-    if fmu.without_variables(world_plan):
-        print(f"{args.file}: error: {fmu.without_variables(world_plan)}", file=sys.stderr)
+    refusal = fmu.without_variables(world_plan)
+    if refusal:
+        print(f"{args.file}: error: {refusal}", file=sys.stderr)
         return EXIT_USER
     code = fmu.build(world_plan, output, binary)
     if depfile is not None:
