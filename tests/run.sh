@@ -69,7 +69,7 @@ if ! $quick; then
   (
     wait_for "$packages" "$installer" || exit 1
     at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
     at "outside-project and other-processor tests done" >>"$outside_log"
   ) &
   outside=$!
