@@ -55,7 +55,7 @@ def header_guard(world: str) -> str:
 MAX_SOURCES = 64
 
 # Names the generated C++ uses for itself, in the world's namespace or on the View.
-GENERATED_NAMES = ("World", "View", "Inputs", "frame", "inputs", "Status")
+GENERATED_NAMES = ("World", "View", "Inputs", "frame", "inputs", "Parameters", "parameters", "Status")
 
 
 def source_names(stem: str, count: int) -> tuple[str, ...]:

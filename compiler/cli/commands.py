@@ -19,7 +19,7 @@ from .. import emit
 from .. import pipeline
 from .. import naming
 from ..diagnostics import (EXIT_ENVIRONMENT, EXIT_INTERNAL, EXIT_OK, EXIT_USER, SHOWN, EnvironmentFailure, UserError,
-                           render)
+                           render, suggest)
 
 
 
@@ -140,8 +140,11 @@ def command_describe(args) -> int:
 
 
 def describe_lines(world_plan) -> list[str]:
-    """One line per CSV column: direction, name, unit, meaning. `t` comes first in both files."""
-    lines = ["input  t  s  time of the step (copied to the output)"]
+    """One line per run-time parameter (`run --param NAME=VALUE`), then one per CSV column: direction,
+    name, unit, meaning. `t` comes first in both files."""
+    lines = [f"parameter  {c.name}  {c.unit}  {c.description}, default {_default(d)}"
+             for c, d in zip(world_plan.parameter_columns, world_plan.parameter_defaults)]
+    lines.append("input  t  s  time of the step (copied to the output)")
     columns = emit.described_columns(world_plan)
     lines += [f"input  {name}  {unit}  {meaning}" for direction, name, unit, meaning in columns if direction == "input"]
     lines.append("output  t  s  time of the step")
@@ -152,15 +155,64 @@ def describe_lines(world_plan) -> list[str]:
     return lines
 
 
+def _default(assignment) -> str:
+    """The default of a parameter (its assignment in Parameters::Parameters), as run's --param takes it."""
+    value = assignment.value
+    return str(value.value) if hasattr(value, "suffix") else repr(value.value)
+
+
 def command_run(args) -> int:
     from . import runner
 
     inputs, output = Path(args.inputs), Path(args.output) if args.output else None
     runner.check_paths(inputs, output)
+    given = [(f"--param {text}", text) for text in args.param or []]
+    if args.params:
+        path = Path(args.params)
+        emit.check_readable(path, "the parameters")
+        for number, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), start=1):
+            line = line.split("#", 1)[0].strip()
+            if line:
+                given.append((f"{path}:{number}", line))
     world_plan = _plan(args.file, args.sources)
     if world_plan is None:
         return EXIT_USER
-    return runner.run(world_plan, inputs, output)
+    settings = _parameters(world_plan, given)
+    if settings is None:
+        return EXIT_USER
+    return runner.run(world_plan, inputs, output, settings)
+
+
+_NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")
+
+
+def _parameters(world_plan, given: list[tuple[str, str]]) -> list[str] | None:
+    """run's NAME=VALUE settings, checked against the world's parameters (their domains are checked by
+    World::reset); None after printing what is wrong with them."""
+    names = [c.name for c in world_plan.parameter_columns]
+    whole = {c.name for c, d in zip(world_plan.parameter_columns, world_plan.parameter_defaults) if hasattr(d.value, "suffix")}
+    settings, seen, ok = [], {}, True
+    for where, text in given:
+        name, equals, value = (part.strip() for part in text.partition("="))
+        if not equals or not value:
+            problem = f"'{text}' is not NAME=VALUE"
+        elif name not in names:
+            close = suggest(name, names)
+            problem = (f"world '{world_plan.world}' has no parameter '{name}'" + (f" (did you mean '{close}'?)" if close else "") +
+                       (f"; its parameters: {', '.join(names)}" if names else "; it declares none"))
+        elif not _NUMBER.fullmatch(value):
+            problem = f"'{value}' is not a number (a decimal number, in the unit that 'describe' gives)"
+        elif name in whole and not re.fullmatch(r"\+?[0-9]+", value):
+            problem = f"'{name}' is a whole number from 0, not '{value}'"
+        elif name in seen:
+            problem = f"'{name}' is given twice (also at {seen[name]})"
+        else:
+            seen[name] = where
+            settings.append(f"{name}={value}")
+            continue
+        print(f"{where}: error: {problem}", file=sys.stderr)
+        ok = False
+    return settings if ok else None
 
 
 def command_fmu(args) -> int:
@@ -230,6 +282,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("file", metavar="FILE", help="the .world file")
     p.add_argument("--inputs", metavar="IN.csv", required=True, help="the inputs, one row per step")
     p.add_argument("-o", "--output", metavar="OUT.csv", help="where to write the outputs (default: standard output)")
+    p.add_argument("--param", metavar="NAME=VALUE", action="append",
+                   help="a run-time parameter of 'describe' for this run, in its unit (repeatable)")
+    p.add_argument("--params", metavar="FILE", help="a file of NAME=VALUE lines ('#' starts a comment)")
     _sources_argument(p)
     p.set_defaults(handler=command_run)
 

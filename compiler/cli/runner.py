@@ -178,7 +178,8 @@ def check_paths(inputs: Path, output: Path | None) -> None:
         emit.check_file(output)
 
 
-def run(world_plan, inputs: Path, output: Path | None) -> int:
+def run(world_plan, inputs: Path, output: Path | None, parameters: list[str] = ()) -> int:
+    """Run the world over the inputs; `parameters`: NAME=VALUE settings of its run-time parameters."""
     check_paths(inputs, output)
     # The output's temporary file first: a folder that refuses it (what access() cannot tell) fails
     # before the compile.
@@ -196,7 +197,7 @@ def run(world_plan, inputs: Path, output: Path | None) -> int:
     os.close(handle)
     try:
         program = build_program(world_plan)
-        done = subprocess.run([str(program), str(inputs), temporary, str(inputs)], capture_output=True, text=True)
+        done = subprocess.run([str(program), str(inputs), temporary, str(inputs), *parameters], capture_output=True, text=True)
         sys.stderr.write(done.stderr)
         if done.returncode == 1:
             return EXIT_USER

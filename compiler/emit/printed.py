@@ -101,6 +101,7 @@ class World:
     wgs84_frames: tuple[str, ...]  # qualified frame types
     input_groups: tuple[Group, ...]  # title: the struct's name
     inputs_parts: tuple[str, ...]  # private functions of Inputs
+    parameter_groups: tuple[Group, ...]  # the run-time parameters' structs (title: the wind's name)
     queries: tuple[Query, ...]
     blocks: tuple[Group, ...]  # base classes of the View (title: the class name)
     private_functions: tuple[Declared, ...]  # the View's private member functions besides step
@@ -119,6 +120,7 @@ class Driver:
     namespace: str
     input_columns: tuple[Column, ...]
     queries: tuple[DriverQuery, ...]
+    parameters: tuple[tuple[Column, bool], ...] = ()  # run's --param NAME=VALUE: (column, a whole number)
 
     @property
     def inputs(self) -> tuple[Column, ...]:
@@ -147,14 +149,18 @@ def _columns(spell: Speller, items) -> tuple[Column, ...]:
 def driver(plan) -> Driver:
     """The driver's part of the plan, spelled (the world's functions are not: the driver only calls them)."""
     spell = Speller(plan.namespace)
+    parameters = tuple(zip(_columns(spell, plan.parameter_columns),
+                           (isinstance(d.value, ir.Integer) for d in plan.parameter_defaults)))
     return Driver(plan.source_path, plan.regenerate, plan.header, plan.namespace, _columns(spell, plan.input_columns),
-                  tuple(_driver_query(spell, q) for q in plan.queries))
+                  tuple(_driver_query(spell, q) for q in plan.queries), parameters)
 
 
 def world(plan) -> World:
     spell = Speller(plan.namespace)
     queries = tuple(_query(spell, q) for q in plan.queries)
     groups = tuple(Group(g.frame, tuple(Declared(spell.declaration(f), f.comment) for f in g.fields)) for g in plan.input_groups)
+    parameter_groups = tuple(Group(g.frame, tuple(Declared(spell.declaration(f), f.comment) for f in g.fields))
+                             for g in plan.parameter_groups)
     blocks = tuple(Group(b.type, tuple(Declared(spell.declaration(m), m.comment) for m in b.members)) for b in plan.member_blocks)
     sections = tuple(Group(s.title, tuple(Declared(spell.declaration(m), m.comment) for m in s.members))
                      for s in plan.sections if s.members and not s.blocked)
@@ -173,7 +179,8 @@ def world(plan) -> World:
         header=plan.header, guard=cpp.header_guard(plan.world), includes=plan.includes, frames=plan.frames,
         surfaces=plan.surfaces, winds=plan.winds,
         wgs84_frames=tuple(spell.type(ir.FrameTag(f.name, qualified=True)) for f in plan.wgs84_frames),
-        input_groups=groups, inputs_parts=tuple(p.name for p in plan.inputs_body.parts), queries=queries,
+        input_groups=groups, inputs_parts=tuple(p.name for p in plan.inputs_body.parts), parameter_groups=parameter_groups,
+        queries=queries,
         blocks=blocks, private_functions=tuple(private), sections=sections,
         check_parts=check_parts, sources=sources)
 
@@ -229,7 +236,8 @@ def _definitions(spell: Speller, plan, unit) -> list[Definition]:
     item = unit.item
     kind = unit.kind
     if kind == "inputs":
-        return [Definition("Inputs::Inputs()", "", tuple(spell.statements(plan.inputs_body.statements)))]
+        return [Definition("Inputs::Inputs()", "", tuple(spell.statements(plan.inputs_body.statements))),
+                Definition("Parameters::Parameters()", "", tuple(spell.statements(plan.parameter_defaults)))]
     if kind == "view":
         initializers = ", ".join(f"{member}({spell.expr(value)})" for member, value in plan.initializers)
         return [Definition("View::View()", initializers, tuple(spell.statements(plan.constructor_body.statements)))]
@@ -242,9 +250,16 @@ def _definitions(spell: Speller, plan, unit) -> list[Definition]:
         return [Definition("void View::step(const Inputs& inputs)", "", unused + tuple(spell.statements(plan.step_body.statements)))]
     if kind == "world":
         checks = tuple(spell.statements(plan.check_body.statements))
-        return [Definition("World::World()", "", ("view_.step(Inputs());",)),
+        parameter_checks = tuple(spell.statements(plan.parameter_checks))
+        return [Definition("World::World()", "", ("view_.reset(Parameters());",)),
                 Definition("const View& World::synchronize(const Inputs& inputs, worldc::Status& status)", "",
-                           ("status.clear();", *checks, "if (status.is_ok()) {", "    view_.step(inputs);", "}", "return view_;"))]
+                           ("status.clear();", *checks, "if (status.is_ok()) {", "    view_.step(inputs);", "}", "return view_;")),
+                Definition("void World::reset(const Parameters& parameters, worldc::Status& status)", "",
+                           ("status.clear();", *parameter_checks, "if (status.is_ok()) {", "    view_.reset(parameters);", "}")
+                           if parameter_checks else ("status.clear();", "view_.reset(parameters);")),
+                Definition("const Parameters& World::parameters() const", "", ("return view_.parameters_;",)),
+                Definition("void View::reset(const Parameters& parameters)", "",
+                           ("parameters_ = parameters;", *spell.statements(plan.reset_statements), "step(Inputs());"))]
     owner, signature, qualifier = {"inputs_part": ("Inputs", "", ""), "construct_part": ("View", "", ""),
                                    "step_part": ("View", "const Inputs& inputs", ""),
                                    "check_part": ("World", "const Inputs& inputs, worldc::Status& status", " const")}[kind]

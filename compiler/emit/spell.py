@@ -40,7 +40,7 @@ _NAMESPACE_OF_TYPE = {
     "worldc::wind": tuple(t for m in wind_models.MODELS.values() for t in m.types),
 }
 TYPES = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_TYPE.items() for name in names}
-TYPES.update({"double": "double", "size": "std::size_t"})
+TYPES.update({"double": "double", "size": "std::size_t", "unsigned_long": "unsigned long"})
 # The runtime types that query kinds introduce (their registry entries').
 TYPES.update({name: spelled for kind in queries.KINDS.values() for name, spelled in kind.types})
 # The type of an input of a coordinate or orientation kind is named after the kind (its registry entry's).

@@ -39,6 +39,9 @@ class WindModel:
     # bind(wind, value, field) -> (constructor argument or None, statements): `value(name)` is a parameter
     # as an expression (a number, or the step's input), `field` the member that holds the field.
     bind: Callable
+    # reset(wind, value, field) -> statements that return a field with state to its initial state (at
+    # World::reset); None for a field without state.
+    reset: Callable | None = None
     functions: tuple[str, ...] = ()  # the functions of worldc::wind that its statements call
     words: tuple[str, ...] = ()  # the named constants of worldc::wind that they use
     types: tuple[str, ...] = ()  # the types of worldc::wind that they use
@@ -72,10 +75,15 @@ def _gust(wind, value, field):
 
 def _dryden(wind, value, field):
     sigma, scale, intensity = (Local(name) for name in naming.dryden_locals(wind.name))
+    # Constructed with the seed's default; World::reset reseeds it (_dryden_reset), the constructor too.
     return Integer(int(wind.parameters["seed"].values[0]), "unsigned_long"), [
         Declare(VEC3, sigma.name, value("sigma")), Declare(VEC3, scale.name, value("scale")),
         Declare(T("DrydenIntensity"), intensity.name, Braced(tuple(Method(v, c) for v in (sigma, scale) for c in "xyz"))),
         Do(Method(field, "step", (value("time_step"), value("airspeed"), intensity)))]
+
+
+def _dryden_reset(wind, value, field):
+    return [Do(Method(field, "reset", (value("seed"),)))]
 
 
 def _vortex_pair(wind, value, field):
@@ -134,7 +142,7 @@ MODELS: dict[str, WindModel] = {
             Parameter("sigma", "vector", "velocity", True, "intensities (u, v, w)", domain="speed"),
             Parameter("scale", "vector", "length", True, "scale lengths (L_u, L_v, L_w)", domain="distance"),
         ), (("seed", "time_step", "airspeed", "sigma", "scale"),),
-            "worldc::wind::Dryden", (("worldc/wind/dryden.hpp",),), _dryden, types=("DrydenIntensity",)),
+            "worldc::wind::Dryden", (("worldc/wind/dryden.hpp",),), _dryden, reset=_dryden_reset, types=("DrydenIntensity",)),
         WindModel("vortex_pair", "the trailing vortex pair of a lifting wing", (
             Parameter("profile", "word", "", False, "tangential velocity profile", ("hallock_burnham", "lamb_oseen")),
             Parameter("span", "scalar", "length", False, "wing span b (the cores are (pi/4) b apart)", domain="distance"),

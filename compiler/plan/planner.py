@@ -99,6 +99,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
         groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
+        parameter_groups, parameter_columns, parameter_defaults, parameter_checks = [], [], [], []
         for wind in self.world.winds:
             binding = plan_wind.bind(wind, self._name(naming.wind_field(wind.name)))
             winds.append(binding)
@@ -109,6 +110,20 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                 path = tuple(column.split("."))
                 columns.append(Column(column, unit, f"{meaning} (wind '{wind.name}')", Input(path)))
                 checks.append(Check(check_call(domain, Input(path), wind.name, ".".join(path[1:]))))
+            if binding.parameter_fields:
+                parameter_groups.append(InputGroup(wind.name, binding.parameter_fields))
+            for name, unit, meaning, domain, default in binding.parameters:
+                path = name.split(".")
+                read = Local("parameters")
+                for part in path:
+                    read = Field(read, part)
+                parameter_columns.append(Column(name, unit, f"{meaning} (wind '{wind.name}')", read))
+                target = Member(path[0])
+                for part in path[1:]:
+                    target = Field(target, part)
+                parameter_defaults.append(Assign(target, default))
+                if domain:
+                    parameter_checks.append(Do(check_call(domain, read, wind.name, ".".join(path[1:]))))
         self.aero_bindings = {a.name: self._aero_binding(a) for a in self.world.aeros}
         queries = [self._query(q) for q in self.world.queries]
         aeros = [self._aero_step(a, groups, defaults, columns, checks) for a in self.world.aeros]
@@ -188,6 +203,11 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             step_body=_body(step, "step", (Local("inputs"),), reads=step_reads),
             check_body=_body([[*c.setup, Do(c.call)] for c in checks], "check", (Local("inputs"), Local("status")),
                              reads=[True] * len(checks)),
+            parameter_groups=tuple(parameter_groups),
+            parameter_columns=tuple(parameter_columns),
+            parameter_defaults=tuple(parameter_defaults),
+            parameter_checks=tuple(parameter_checks),
+            reset_statements=tuple(s for w in winds for s in ([Comment(f"wind '{w.name}'"), *w.on_reset] if w.on_reset else [])),
             dependencies=tuple(dict.fromkeys([w.parameters["file"].text for w in self.world.winds if "file" in w.parameters]
                                              + [s.geometry for s in self.world.surfaces if s.geometry is not None])),
         )

@@ -213,6 +213,14 @@ class Plan:
     constructor_body: Body  # View::View
     step_body: Body  # View::step
     check_body: Body  # the checks of World::synchronize
+    # Run-time parameters (World::reset): their groups, describe's and run's names (read: where the
+    # driver writes one), the defaults of Parameters::Parameters, the checks of World::reset (on the
+    # argument `parameters`) and the statements of View::reset after it stores them.
+    parameter_groups: tuple[InputGroup, ...] = ()
+    parameter_columns: tuple[Column, ...] = ()
+    parameter_defaults: tuple = ()
+    parameter_checks: tuple = ()
+    reset_statements: tuple = ()
     dependencies: tuple[str, ...] = ()  # the files the world reads (grids, sections), as named, for the depfile
     sources: tuple[plan_sources.SourceFile, ...] = ()  # the source files and the definitions in each
 

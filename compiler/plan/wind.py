@@ -1,9 +1,11 @@
 """Part of the plan stage: how each wind field of the model becomes runtime calls.
 
 For one `model.Wind`: its parameters as expressions (constants as numbers, inputs read from the step's
-Inputs), bound by its model's entry in `wind_models` into a constructor argument and statements, which
-run once at construction or, for a field with inputs, each step; its input fields, CSV columns and the
-headers its code needs; and the constant data of a gridded field.
+Inputs, run-time parameters read from the View's Parameters), bound by its model's entry in
+`wind_models` into a constructor argument and statements, which run once at construction, at each
+World::reset for a field with run-time parameters, or each step for a field with inputs; the statements
+that return a field with state to its initial state (at each reset); its input and parameter fields,
+CSV columns and the headers its code needs; and the constant data of a gridded field.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from .. import naming
 from ..resolve import model
 from ..kinds import units
 from ..kinds import wind_models
-from .ir import VEC3, Call, Input, Make, Member, Number, T, Variable
+from .ir import VEC3, Call, Field, Input, Integer, Make, Member, Number, T, Variable
 
 
 @dataclass(frozen=True)
@@ -27,8 +29,13 @@ class WindBinding:
     initializer: object  # constructor argument in the View's initializer list (None for the default)
     construction: tuple  # statements in the View's constructor (fields with constant parameters)
     per_step: tuple  # statements in View::step (fields with inputs, or with state)
+    on_reset: tuple  # statements in View::reset: the initial state of a field with state, the
+    # statements of a field with run-time parameters and no inputs
     input_fields: tuple  # plan.Variable of inputs::NAME
     columns: tuple[tuple[str, str, str, str], ...]  # (CSV column / member path, unit, meaning, domain)
+    parameter_fields: tuple  # plan.Variable of parameters::NAME
+    # (parameter / member path, unit, meaning, domain, its default as an expression)
+    parameters: tuple[tuple[str, str, str, str, object], ...]
     data_name: str  # the constant array of a gridded field ('' when none)
     data: tuple[float, ...]  # its values, u, v, w per node
 
@@ -40,31 +47,46 @@ def bind(wind: model.Wind, member: str) -> WindBinding:
     fields, columns = [], []
     field = Member(member)
 
+    parameter_fields, parameter_rows = [], []
+
+    def constant(shape, values):
+        if shape.shape == "vector":
+            return Make(VEC3, tuple(Number(v) for v in values))
+        return Integer(int(values[0]), "unsigned_long") if shape.shape == "integer" else Number(values[0])
+
     def value(name: str):
         parameter = params[name]
         shape = spec.parameter(name)
         if parameter.kind == "input":
             read = Input((wind.name, name))
             return Call("to_vec3", (read,)) if shape.shape == "vector" else read
-        if shape.shape == "vector":
-            return Make(VEC3, tuple(Number(v) for v in parameter.values))
-        return Number(parameter.values[0])
+        if parameter.kind == "parameter":
+            read = Field(Field(Member("parameters_"), wind.name), name)
+            return Call("to_vec3", (read,)) if shape.shape == "vector" else read
+        return constant(shape, parameter.values)
 
     for parameter in spec.parameters:
         given = params.get(parameter.name)
-        if given is None or given.kind != "input":
+        if given is None or given.kind not in ("input", "parameter"):
             continue
         unit = units.SI_UNIT[parameter.unit]
+        into, rows = (fields, columns) if given.kind == "input" else (parameter_fields, parameter_rows)
+        extra = () if given.kind == "input" else (constant(parameter, given.values),)
         if parameter.shape == "vector":
-            fields.append(Variable(T("cartesian"), parameter.name, f"{parameter.meaning} [{unit}]"))
-            columns += [(f"{wind.name}.{parameter.name}.{c}", unit, f"{c} of {parameter.meaning}", parameter.domain) for c in "xyz"]
+            into.append(Variable(T("cartesian"), parameter.name, f"{parameter.meaning} [{unit}]"))
+            rows += [(f"{wind.name}.{parameter.name}.{c}", unit, f"{c} of {parameter.meaning}", parameter.domain,
+                      *(Number(given.values[k]) for _ in extra)) for k, c in enumerate("xyz")]
         else:
-            fields.append(Variable(T("double"), parameter.name, f"{parameter.meaning} [{unit}]"))
-            columns.append((f"{wind.name}.{parameter.name}", unit, parameter.meaning, parameter.domain))
+            kind = "unsigned_long" if parameter.shape == "integer" else "double"
+            into.append(Variable(T(kind), parameter.name, f"{parameter.meaning}" + (f" [{unit}]" if parameter.shape != "integer" else "")))
+            rows.append((f"{wind.name}.{parameter.name}", unit, parameter.meaning, parameter.domain, *extra))
 
     initializer, statements = spec.bind(wind, value, field)
     data_name, data = (naming.grid_data(wind.name), tuple(wind.grid.values)) if wind.grid is not None else ("", ())
     has_input = any(p.kind == "input" for p in params.values())
-    construction, per_step = ((), statements) if has_input else (statements, ())
+    has_parameter = any(p.kind == "parameter" for p in params.values())
+    construction, per_step, on_reset = ((), statements, ()) if has_input else ((), (), statements) if has_parameter else (statements, (), ())
+    initial = spec.reset(wind, value, field) if spec.reset is not None else []
     return WindBinding(wind.name, member, tuple(headers), wind.model, wind.frame, initializer, tuple(construction), tuple(per_step),
-                       tuple(fields), tuple(columns), data_name, data)
+                       tuple(initial) + tuple(on_reset), tuple(fields), tuple(columns), tuple(parameter_fields),
+                       tuple(parameter_rows), data_name, data)

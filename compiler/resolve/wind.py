@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from ..kinds import domains
+from ..kinds import domains, units
 from . import model
 from ..read import syntax
 from ..kinds import wind_models
@@ -98,6 +98,21 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
             ctx.sink.error("E311", f"unexpected '{text(args[1])}' after 'input'", args[1].span)
             return None
         return model.WindParameter(key, "input", None, None, prop.name.span, first.span)
+    if isinstance(first, syntax.Word) and first.text == "parameter":
+        # A run-time parameter: fixed during a run, chosen per run (World::reset), its default after the word.
+        if parameter.shape in ("word", "file"):
+            ctx.sink.error("E311", f"'{key}' of wind '{wind}' is chosen at compile time; it cannot be a parameter", first.span)
+            return None
+        if len(args) == 1:
+            ctx.sink.error("E311", f"'parameter' needs the default after it, e.g. '{key} parameter {_example(parameter)}'", first.span)
+            return None
+        if isinstance(args[1], syntax.Word) and args[1].text in ("input", "parameter"):
+            ctx.sink.error("E311", f"the default of a parameter is a value, not '{args[1].text}'", args[1].span)
+            return None
+        default = _wind_parameter(ctx, syntax.Property(prop.name, args[1:], prop.span), parameter, wind)
+        if default is None:
+            return None
+        return model.WindParameter(key, "parameter", default.values, default.text, prop.name.span, first.span)
     if parameter.shape == "word":
         if len(args) != 1 or not isinstance(first, syntax.Word) or first.text not in parameter.words:
             ctx.sink.error("E311", f"'{key}' is one of " + ", ".join(parameter.words), first.span)
@@ -135,6 +150,11 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
     if not _in_domain(ctx, (value,), parameter, key, first.span):
         return None
     return model.WindParameter(key, "constant", (value,), None, prop.name.span, first.span)
+
+def _example(parameter) -> str:
+    return {"integer": "7", "vector": "(1, 2, 3) " + units.SI_UNIT[parameter.unit]}.get(
+        parameter.shape, "1 " + units.SI_UNIT[parameter.unit])
+
 
 def _in_domain(ctx: Context, values, parameter, key: str, span: Span) -> bool:
     """A constant wind parameter must lie in the domain that its inputs are checked against."""

@@ -50,6 +50,17 @@ Inputs::Inputs()
     Turbulence.airspeed = double();
 }
 
+Parameters::Parameters()
+{
+    TankerVortices.mass = 120000.0;
+    Turbulence.seed = 7ul;
+    Turbulence.sigma.x = 1.0;
+    Turbulence.sigma.y = 1.0;
+    Turbulence.sigma.z = 0.7;
+    VerticalGust.start = 0.0;
+    VerticalGust.design_velocity = 8.0;
+}
+
 View::View()
     : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul),
       aero_ReceiverAero_(make_aero_ReceiverAero())
@@ -74,7 +85,6 @@ View::View()
     worldc::rotation_from_euler321(worldc::euler321(1.5707963267948966, 0.0, 0.0),
                                    R_GustOrigin_GustAxes_);
     worldc::compose_rotations(R_ECEF_GustOrigin_, R_GustOrigin_GustAxes_, R_ECEF_GustAxes_);
-    wind_VerticalGust_.set(8.0, 106.68, 0.0, worldc::Vec3(0.0, 0.0, -1.0));
 }
 
 probe_in_drogue_type View::probe_in_drogue() const
@@ -478,13 +488,14 @@ void View::step(const Inputs& inputs)
                                                    p_ECEF_ReceiverCarriedNED_, worldc::Twist());
     // wind 'TankerVortices'
     wind_TankerVortices_.set(
-            worldc::wind::initial_circulation(120000.0, worldc::wind::standard_gravity, 0.55,
+            worldc::wind::initial_circulation(parameters_.TankerVortices.mass,
+                                              worldc::wind::standard_gravity, 0.55,
                                               inputs.TankerVortices.airspeed, 39.9),
             worldc::wind::vortex_spacing(39.9), 1.5);
     // wind 'ReceiverBowWave'
     wind_ReceiverBowWave_.set(0.8, inputs.ReceiverBowWave.airspeed);
     // wind 'Turbulence'
-    const worldc::Vec3 sigma_Turbulence = worldc::Vec3(1.0, 1.0, 0.7);
+    const worldc::Vec3 sigma_Turbulence = worldc::to_vec3(parameters_.Turbulence.sigma);
     const worldc::Vec3 scale_Turbulence = worldc::Vec3(533.4, 533.4, 533.4);
     const worldc::wind::DrydenIntensity intensity_Turbulence = {
             sigma_Turbulence.x(), sigma_Turbulence.y(), sigma_Turbulence.z(), scale_Turbulence.x(),
@@ -515,7 +526,7 @@ void View::step(const Inputs& inputs)
 
 World::World()
 {
-    view_.step(Inputs());
+    view_.reset(Parameters());
 }
 
 const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
@@ -593,6 +604,42 @@ const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
         view_.step(inputs);
     }
     return view_;
+}
+
+void World::reset(const Parameters& parameters, worldc::Status& status)
+{
+    status.clear();
+    worldc::check_within(parameters.TankerVortices.mass, 0.0, 1000000000.0, "TankerVortices",
+                         "mass", "[0, 1e9] kg", status);
+    worldc::check_within(parameters.Turbulence.sigma.x, 0.0, 100000.0, "Turbulence", "sigma.x",
+                         "[0, 1e5] m/s", status);
+    worldc::check_within(parameters.Turbulence.sigma.y, 0.0, 100000.0, "Turbulence", "sigma.y",
+                         "[0, 1e5] m/s", status);
+    worldc::check_within(parameters.Turbulence.sigma.z, 0.0, 100000.0, "Turbulence", "sigma.z",
+                         "[0, 1e5] m/s", status);
+    worldc::check_within(parameters.VerticalGust.start, -1000000000.0, 1000000000.0, "VerticalGust",
+                         "start", "[-1e9, 1e9] m", status);
+    worldc::check_within(parameters.VerticalGust.design_velocity, -100000.0, 100000.0,
+                         "VerticalGust", "design_velocity", "[-1e5, 1e5] m/s", status);
+    if (status.is_ok()) {
+        view_.reset(parameters);
+    }
+}
+
+const Parameters& World::parameters() const
+{
+    return view_.parameters_;
+}
+
+void View::reset(const Parameters& parameters)
+{
+    parameters_ = parameters;
+    // wind 'Turbulence'
+    wind_Turbulence_.reset(parameters_.Turbulence.seed);
+    // wind 'VerticalGust'
+    wind_VerticalGust_.set(parameters_.VerticalGust.design_velocity, 106.68,
+                           parameters_.VerticalGust.start, worldc::Vec3(0.0, 0.0, -1.0));
+    step(Inputs());
 }
 
 }  // namespace refueling

@@ -113,6 +113,29 @@ struct Inputs {
     inputs::Turbulence Turbulence;
 };
 
+// ---- Run-time parameters: fixed during a run, chosen for each (World::reset). SI units.
+// Default: the values the world gives.
+namespace parameters {
+struct TankerVortices {
+    double mass;  // aircraft mass M, for circulation M g / (rho V b0) [kg]
+};
+struct Turbulence {
+    unsigned long seed;  // seed of the field's own random sequence
+    worldc::Cartesian sigma;  // intensities (u, v, w) [m/s]
+};
+struct VerticalGust {
+    double start;  // x of the gust's front in the field's coordinates [m]
+    double design_velocity;  // the peak velocity of the air (true airspeed) [m/s]
+};
+}  // namespace parameters
+
+struct Parameters {
+    Parameters();
+    parameters::TankerVortices TankerVortices;
+    parameters::Turbulence Turbulence;
+    parameters::VerticalGust VerticalGust;
+};
+
 // ---- Query results.
 typedef worldc::Pose<frame::ProbeTip, frame::Drogue, frame::Drogue> probe_in_drogue_type;
 typedef worldc::Position<frame::ProbeTip, frame::ECEF, frame::ECEF> probe_position_type;
@@ -235,6 +258,10 @@ private:
     friend class World;
     View();
     void step(const Inputs& inputs);  // all updates, parents first; inputs already validated
+    // Stores the parameters (already validated) and returns to the initial state with them:
+    // the fields
+    // with state start over, then the step of the default Inputs.
+    void reset(const Parameters& parameters);
 
     // Constant poses, folded once at construction.
     // position of O_HoseExit relative to O_TankerBody, in TankerBody axes (constant)
@@ -364,15 +391,28 @@ private:
     worldc::Twist twist_ECEF_ReceiverHDU_;
     // twist of 'ReceiverAero' relative to 'ECEF', at O_ReceiverAero, in ECEF axes
     worldc::Twist twist_ECEF_ReceiverAero_;
+
+    Parameters parameters_;  // of the run, since the last reset
 };
 
 // The world 'refueling': set the inputs, synchronize, query the returned View.
 // Several instances may live side by side; none shares state with another.
 class World {
 public:
-    // Starts in the state of the default Inputs (zeros, identity quaternions), without validating
-    // them: a wind parameter whose default is out of its domain gives NaN winds until a valid step.
+    // Starts in the state of the default Parameters and Inputs (zeros, identity
+    // quaternions), without
+    // validating the inputs: a wind parameter whose default is out of its domain gives NaN
+    // winds until
+    // a valid step.
     World();
+
+    // Back to the initial state, with these parameters: what a World constructed with them would be
+    // (the fields with state start over: a turbulence field from its seed). Validates every
+    // parameter first; on an
+    // invalid one, `status` names the wind and the field and the world is kept as it was. Allocates
+    // nothing.
+    void reset(const Parameters& parameters, worldc::Status& status);
+    const Parameters& parameters() const;  // of the run, since the last reset
 
     // Validates every input, then applies all updates parents first. On an invalid input, `status`
     // names the frame and the field and the previous step's state is kept unchanged.

@@ -50,6 +50,10 @@ Inputs::Inputs()
     Body.orientation.w = 1.0;
 }
 
+Parameters::Parameters()
+{
+}
+
 View::View()
 {
     worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0),
@@ -251,7 +255,7 @@ void View::step(const Inputs& inputs)
 
 World::World()
 {
-    view_.step(Inputs());
+    view_.reset(Parameters());
 }
 
 const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
@@ -306,6 +310,23 @@ const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
         view_.step(inputs);
     }
     return view_;
+}
+
+void World::reset(const Parameters& parameters, worldc::Status& status)
+{
+    status.clear();
+    view_.reset(parameters);
+}
+
+const Parameters& World::parameters() const
+{
+    return view_.parameters_;
+}
+
+void View::reset(const Parameters& parameters)
+{
+    parameters_ = parameters;
+    step(Inputs());
 }
 
 }  // namespace uav_camera

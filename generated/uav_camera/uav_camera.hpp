@@ -68,6 +68,15 @@ struct Inputs {
     inputs::Breeze Breeze;
 };
 
+// ---- Run-time parameters: fixed during a run, chosen for each (World::reset). SI units.
+// Default: the values the world gives.
+namespace parameters {
+}  // namespace parameters
+
+struct Parameters {
+    Parameters();
+};
+
 // ---- Query results.
 typedef worldc::Position<frame::Target, frame::Camera, frame::Camera> target_in_camera_type;
 typedef worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield> camera_pose_type;
@@ -131,6 +140,10 @@ private:
     friend class World;
     View();
     void step(const Inputs& inputs);  // all updates, parents first; inputs already validated
+    // Stores the parameters (already validated) and returns to the initial state with them:
+    // the fields
+    // with state start over, then the step of the default Inputs.
+    void reset(const Parameters& parameters);
 
     // Constant poses, folded once at construction.
     worldc::Mat3 R_Airfield_Runway_;  // orientation of 'Runway' relative to 'Airfield' (constant)
@@ -193,15 +206,28 @@ private:
     worldc::Twist twist_Airfield_Camera_;
     // twist of 'Target' relative to 'Airfield', at O_Target, in Airfield axes
     worldc::Twist twist_Airfield_Target_;
+
+    Parameters parameters_;  // of the run, since the last reset
 };
 
 // The world 'uav_camera': set the inputs, synchronize, query the returned View.
 // Several instances may live side by side; none shares state with another.
 class World {
 public:
-    // Starts in the state of the default Inputs (zeros, identity quaternions), without validating
-    // them: a wind parameter whose default is out of its domain gives NaN winds until a valid step.
+    // Starts in the state of the default Parameters and Inputs (zeros, identity
+    // quaternions), without
+    // validating the inputs: a wind parameter whose default is out of its domain gives NaN
+    // winds until
+    // a valid step.
     World();
+
+    // Back to the initial state, with these parameters: what a World constructed with them would be
+    // (the fields with state start over: a turbulence field from its seed). Validates every
+    // parameter first; on an
+    // invalid one, `status` names the wind and the field and the world is kept as it was. Allocates
+    // nothing.
+    void reset(const Parameters& parameters, worldc::Status& status);
+    const Parameters& parameters() const;  // of the run, since the last reset
 
     // Validates every input, then applies all updates parents first. On an invalid input, `status`
     // names the frame and the field and the previous step's state is kept unchanged.

@@ -92,12 +92,57 @@ std::size_t length(const char* const* names) {
   return n;
 }
 
+/// A decimal number, the whole of text (as a CSV field is read); false otherwise.
+bool whole_number(const std::string& text, double& value) {
+  const char* begin = text.c_str();
+  char* end = 0;
+  value = std::strtod(begin, &end);
+  return !text.empty() && end == begin + text.size() && text.find_first_of("xX") == std::string::npos;
+}
+
+/// The NAME=VALUE arguments after the first three: each set, then the world reset with them.
+int apply_parameters(int count, char** arguments, const CsvProgram& program) {
+  for (int k = 0; k < count; ++k) {
+    const std::string argument(arguments[k]);
+    const std::string::size_type equals = argument.find('=');
+    const std::string name = argument.substr(0, equals);
+    int index = -1;
+    for (int i = 0; program.parameters[i] != 0; ++i) {
+      if (name == program.parameters[i]) {
+        index = i;
+      }
+    }
+    double value = 0.0;
+    if (equals == std::string::npos || index < 0) {
+      std::fprintf(stderr, "--param %s: error: not NAME=VALUE of a parameter of 'worldc describe'\n",
+                   argument.c_str());
+      return 1;
+    }
+    if (!whole_number(argument.substr(equals + 1), value) || !is_finite(value) ||
+        !program.set_parameter(program.context, index, value)) {
+      std::fprintf(stderr, "--param %s: error: %s is not a value of it\n", argument.c_str(),
+                   quoted(argument.substr(equals + 1)).c_str());
+      return 1;
+    }
+  }
+  Status status;
+  program.reset(program.context, status);
+  if (!status.is_ok()) {
+    std::fprintf(stderr, "--param: error: %s\n", message_of(status).c_str());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_csv(int argc, char** argv, const CsvProgram& program) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: %s IN.csv OUT.csv SHOWN_NAME\n", argv[0]);
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s IN.csv OUT.csv SHOWN_NAME [NAME=VALUE ...]\n", argv[0]);
     return 2;
+  }
+  if (argc > 4 && apply_parameters(argc - 4, argv + 4, program) != 0) {
+    return 1;
   }
   const char* shown = argv[3];
   std::FILE* in = std::fopen(argv[1], "r");

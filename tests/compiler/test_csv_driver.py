@@ -42,11 +42,15 @@ void step_(void* context, const double* in, double* out, worldc::Status& status)
 #endif
 }
 
+const char* const parameters_[] = {0};  // none: run_csv refuses every NAME=VALUE
+bool set_parameter_(void*, int, double) { return false; }
+void reset_(void*, worldc::Status&) {}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int calls = 0;
-  const worldc::CsvProgram program = {inputs_, outputs_, step_, &calls};
+  const worldc::CsvProgram program = {inputs_, outputs_, step_, &calls, parameters_, set_parameter_, reset_};
   return worldc::run_csv(argc, argv, program);
 }
 """
@@ -122,7 +126,12 @@ def test_a_world_without_columns_copies_t(programs, tmp_path):
 def test_usage_unreadable_input_and_unwritable_output(programs, tmp_path):
     program = str(programs["divide"])
     usage = subprocess.run([program, "a"], capture_output=True, text=True)
-    assert (usage.returncode, usage.stderr) == (2, f"usage: {program} IN.csv OUT.csv SHOWN_NAME\n")
+    assert (usage.returncode, usage.stderr) == (2, f"usage: {program} IN.csv OUT.csv SHOWN_NAME [NAME=VALUE ...]\n")
+    # A NAME=VALUE of a program without parameters is refused before the input is read.
+    (tmp_path / "rows.csv").write_text("t,a,b\n0,1,2\n")
+    extra = subprocess.run([program, str(tmp_path / "rows.csv"), str(tmp_path / "o.csv"), "shown.csv", "a=1"], capture_output=True, text=True)
+    assert (extra.returncode, extra.stderr) == (1, "--param a=1: error: not NAME=VALUE of a parameter of 'worldc describe'\n")
+    assert not (tmp_path / "o.csv").exists()
     missing = subprocess.run([program, str(tmp_path / "none.csv"), str(tmp_path / "out.csv"), "shown.csv"], capture_output=True, text=True)
     assert (missing.returncode, missing.stderr) == (1, "shown.csv: error: cannot open: No such file or directory\n")
     (tmp_path / "in.csv").write_text("t,a,b\n")

@@ -275,8 +275,9 @@ def test_model_description_follows_the_standard(world, fmus):
     # Structured names (FMI 2.0 section 2.2.9): identifiers, each with optional array indices, joined by dots.
     part = r"[A-Za-z_][A-Za-z0-9_]*(\[[0-9]+(,[0-9]+)*\])?"
     assert all(re.fullmatch(rf"{part}(\.{part})*", n) for n in names), [n for n in names if not re.fullmatch(rf"{part}(\.{part})*", n)]
+    # The run-time parameters are not variables of the FMU yet (docs/fmu.md).
     described = [line.split("  ") for line in run_worldc("describe", str(world)).stdout.splitlines()
-                 if not line.startswith("#") and line.split("  ")[1] != "t"]
+                 if not line.startswith(("#", "parameter ")) and line.split("  ")[1] != "t"]
     # describe's column NAME.k of an array's element k is the variable NAME[k].
     assert [(d[0], re.sub(r"\.(\d+)$", r"[\1]", d[1]), d[2]) for d in described] == [
         (v.get("causality"), v.get("name"), v.find("Real").get("unit")) for v in variables]

@@ -230,4 +230,26 @@ TEST(NoAllocation, StepsAndQueriesOfBothWorlds) {
       counting_new::counts_malloc() ? "" : " (malloc not counted here)");
 }
 
+// World::reset allocates nothing (the lifting line's geometry does not change): 2,000 resets, each
+// with another turbulence seed and wake strength, and invalid sets among them.
+TEST(NoAllocation, Resets) {
+  refueling::World world;
+  refueling::Parameters parameters;
+  int refused = 0;
+  const Counts counts = count_heap_calls([&] {
+    worldc::Status status;
+    for (int i = 0; i < 2000; ++i) {
+      parameters.Turbulence.seed = static_cast<unsigned long>(i);
+      parameters.TankerVortices.mass = 100000.0 + i;
+      parameters.Turbulence.sigma.x = i % 7 == 0 ? -1.0 : 1.0;
+      world.reset(parameters, status);
+      refused += status.is_ok() ? 0 : 1;
+    }
+    escape(&world);
+  });
+  EXPECT_EQ(refused, 286);
+  EXPECT_EQ(counts.allocations, 0u);
+  EXPECT_EQ(counts.mallocs, 0u);
+}
+
 }  // namespace

@@ -42,19 +42,37 @@ class Status;
  */
 typedef void (*CsvStep)(void* context, const double* in, double* out, Status& status);
 
+/**
+ * Sets run-time parameter `index` (of CsvProgram::parameters) of the world's
+ * next Parameters to `value`; false when the parameter cannot take it (a
+ * whole number is expected).
+ */
+typedef bool (*CsvSetParameter)(void* context, int index, double value);
+
+/**
+ * Resets the world with the Parameters that CsvSetParameter built; a
+ * refused value is recorded in status.
+ */
+typedef void (*CsvReset)(void* context, Status& status);
+
 /// What run_csv needs of a world.  The name lists end with a null pointer.
 struct CsvProgram {
-  const char* const* inputs;   ///< the input columns after "t", in the order of `in`
-  const char* const* outputs;  ///< the output columns after "t", in the order of `out`
-  CsvStep step;                ///< called once per row, after the checks of its fields
-  void* context;               ///< passed to step: the world and its inputs
+  const char* const* inputs;      ///< the input columns after "t", in the order of `in`
+  const char* const* outputs;     ///< the output columns after "t", in the order of `out`
+  CsvStep step;                   ///< called once per row, after the checks of its fields
+  void* context;                  ///< passed to step: the world and its inputs
+  const char* const* parameters;  ///< the run-time parameters (worldc run --param NAME=VALUE)
+  CsvSetParameter set_parameter;  ///< called once per NAME=VALUE, before reset
+  CsvReset reset;                 ///< called once after them, before the first row
 };
 
 /**
- * The whole program, with main's arguments: PROGRAM IN.csv OUT.csv SHOWN,
- * where SHOWN is the name of the input in messages.  Returns main's exit
- * code: 0; 1 on a mistake of the input (a located message on stderr); 2
- * on a wrong number of arguments; 3 when the output cannot be written.
+ * The whole program, with main's arguments: PROGRAM IN.csv OUT.csv SHOWN
+ * [NAME=VALUE ...], where SHOWN is the name of the input in messages and
+ * each NAME=VALUE sets a run-time parameter before the first row.  Returns
+ * main's exit code: 0; 1 on a mistake of the input or of a parameter (a
+ * message on stderr); 2 on a wrong number of arguments; 3 when the output
+ * cannot be written.
  */
 int run_csv(int argc, char** argv, const CsvProgram& program);
 
