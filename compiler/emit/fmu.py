@@ -28,10 +28,16 @@ def described_columns(plan) -> list[tuple[str, str, str, str]]:
 class Variable:
     name: str
     reference: int
-    causality: str  # input | output
+    causality: str  # input | output | parameter
     unit: str
     description: str
     index: int  # 1-based, in ModelVariables (ModelStructure's references)
+    # An input or output is continuous and starts at 0 (an output with initial="exact"); a run-time
+    # parameter is fixed (set before fmi2ExitInitializationMode, which applies it: World::reset) and
+    # starts at its default.
+    variability: str = "continuous"
+    initial: str = ""
+    start: str = "0"
 
 
 @dataclass(frozen=True)
@@ -72,8 +78,14 @@ def fmu_files(plan, world_files: dict[str, str], runtime_sources: list[str]) -> 
     """The FMU's generated files: NAME_fmu.cpp and modelDescription.xml. world_files: the world's own
     (emit_world); runtime_sources: the runtime's sources as the FMU's sources/ folder holds them."""
     columns = described_columns(plan)
-    variables = tuple(Variable(variable_name(name), k, direction, unit, meaning, k + 1)
+    variables = tuple(Variable(variable_name(name), k, direction, unit, meaning, k + 1, initial="exact" if direction == "output" else "")
                       for k, (direction, name, unit, meaning) in enumerate(columns))
+    # Then the run-time parameters, whose value references follow the outputs' (those of a world
+    # without parameters stay what they were).
+    defaults = [d.value for d in plan.parameter_defaults]
+    variables += tuple(Variable(variable_name(c.name), len(variables) + k, "parameter", c.unit, c.description, len(variables) + k + 1,
+                                "fixed", "exact", str(v.value) if hasattr(v, "suffix") else repr(v.value))
+                       for k, (c, v) in enumerate(zip(plan.parameter_columns, defaults)))
     used = sorted({v.unit for v in variables})
     unknown = [u for u in used if u not in units.SI_BASE_UNITS]
     if unknown:  # a unit kind added without its base units: worldc's mistake, not the user's

@@ -35,7 +35,7 @@ struct Instance {
   bool logging;
   Phase phase;
   void* state;
-  double* values;   // the inputs, then the outputs (value reference order)
+  double* values;   // the inputs, the outputs, then the parameters (value reference order)
   double* results;  // one step's outputs, copied into values once the step succeeded
   double time;
 };
@@ -51,6 +51,9 @@ fmi2Status say(const Instance* c, fmi2Status status, const char* category, const
 
 Instance* instance_of(fmi2Component c) { return static_cast<Instance*>(c); }
 
+// Every variable: the inputs, the outputs, then the run-time parameters.
+unsigned variables(const Model* m) { return m->inputs + m->outputs + m->parameters; }
+
 void release(Instance* c) {
   if (c->state != 0) c->model->destroy(c->state);
   delete[] c->values;
@@ -58,7 +61,7 @@ void release(Instance* c) {
   delete c;
 }
 
-// The values back to their start: inputs and outputs 0, a new state.
+// The values back to their start: inputs and outputs 0, the parameters their defaults, a new state.
 bool start(Instance* c) {
   void* state = c->model->make();
   if (state == 0) return false;
@@ -66,6 +69,9 @@ bool start(Instance* c) {
   c->state = state;
   const unsigned n = c->model->inputs + c->model->outputs;
   for (unsigned k = 0; k < n; ++k) c->values[k] = 0.0;
+  for (unsigned k = 0; k < c->model->parameters; ++k) {
+    c->values[n + k] = c->model->get_parameter(state, static_cast<int>(k));
+  }
   c->time = 0.0;
   c->phase = instantiated;
   return true;
@@ -74,14 +80,20 @@ bool start(Instance* c) {
 // Value references are checked before any value moves: a bad one changes nothing.
 fmi2Status check_references(const Instance* c, const fmi2ValueReference vr[], size_t nvr, bool inputs_only,
                             const char* function) {
-  const unsigned variables = c->model->inputs + c->model->outputs;
+  const unsigned outputs_end = c->model->inputs + c->model->outputs;
   for (size_t k = 0; k < nvr; ++k) {
-    if (vr[k] >= variables) {
+    if (vr[k] >= variables(c->model)) {
       return say(c, fmi2Error, "logStatusError", std::string(function) + ": no variable has that value reference");
     }
-    if (inputs_only && vr[k] >= c->model->inputs) {
+    if (inputs_only && vr[k] >= c->model->inputs && vr[k] < outputs_end) {
       return say(c, fmi2Error, "logStatusError",
                  std::string(function) + ": '" + c->model->names[vr[k]] + "' is an output; only inputs are set");
+    }
+    // A parameter is fixed (variability="fixed"): set before fmi2ExitInitializationMode applies it.
+    if (inputs_only && vr[k] >= outputs_end && c->phase != instantiated && c->phase != initializing) {
+      return say(c, fmi2Error, "logStatusError",
+                 std::string(function) + ": '" + c->model->names[vr[k]] +
+                     "' is a fixed parameter; set it before fmi2ExitInitializationMode (or after fmi2Reset)");
     }
   }
   return fmi2OK;
@@ -132,8 +144,7 @@ WORLDC_FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type,
   c->callbacks = probe.callbacks;
   c->logging = probe.logging;
   c->state = 0;
-  const unsigned n = model->inputs + model->outputs;
-  c->values = new (std::nothrow) double[n + 1];
+  c->values = new (std::nothrow) double[variables(model) + 1];
   c->results = new (std::nothrow) double[model->outputs + 1];
   if (c->values == 0 || c->results == 0 || !start(c)) {
     say(&probe, fmi2Error, "logStatusError", "fmi2Instantiate: out of memory");
@@ -158,10 +169,28 @@ WORLDC_FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
   return fmi2OK;
 }
 
-// The outputs keep their start values (0) until the first step: a world's inputs are often invalid
-// until the importer sets them (an airspeed of 0), and synchronizing here would add a step.
+// The parameters set so far are applied (World::reset, which checks them: a refused one is fmi2Error,
+// and the instance stays in initialization). The outputs keep their start values (0) until the first
+// step: a world's inputs are often invalid until the importer sets them (an airspeed of 0), and
+// synchronizing here would add a step.
 WORLDC_FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
-  instance_of(c)->phase = stepping;
+  Instance* i = instance_of(c);
+  const unsigned first = i->model->inputs + i->model->outputs;
+  for (unsigned k = 0; k < i->model->parameters; ++k) {
+    if (!i->model->set_parameter(i->state, static_cast<int>(k), i->values[first + k])) {
+      return say(i, fmi2Error, "logStatusError",
+                 std::string("fmi2ExitInitializationMode: parameter '") + i->model->names[first + k] +
+                     "' is a whole number from 0");
+    }
+  }
+  if (i->model->parameters > 0) {
+    worldc::Status status;
+    i->model->reset(i->state, status);
+    if (!status.is_ok()) {
+      return say(i, fmi2Error, "logStatusError", "fmi2ExitInitializationMode: " + worldc::message_of(status));
+    }
+  }
+  i->phase = stepping;
   return fmi2OK;
 }
 
@@ -249,7 +278,7 @@ struct Saved {
 
 WORLDC_FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* saved) {
   const Instance* i = instance_of(c);
-  const unsigned n = i->model->inputs + i->model->outputs;
+  const unsigned n = variables(i->model);
   Saved* s = *saved != 0 ? static_cast<Saved*>(*saved) : new (std::nothrow) Saved();
   if (s == 0) return say(i, fmi2Error, "logStatusError", "fmi2GetFMUstate: out of memory");
   if (s->state == 0) {
@@ -276,7 +305,7 @@ WORLDC_FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate save
   if (saved == 0) return say(i, fmi2Error, "logStatusError", "fmi2SetFMUstate: no state");
   const Saved* s = static_cast<const Saved*>(saved);
   i->model->assign(i->state, s->state);
-  std::memcpy(i->values, s->values, (i->model->inputs + i->model->outputs) * sizeof(double));
+  std::memcpy(i->values, s->values, variables(i->model) * sizeof(double));
   i->time = s->time;
   return fmi2OK;
 }

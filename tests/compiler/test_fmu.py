@@ -47,6 +47,7 @@ class Fmu:
         self.variables = self.description.find("ModelVariables").findall("ScalarVariable")
         self.inputs = [v.get("name") for v in self.variables if v.get("causality") == "input"]
         self.outputs = [v.get("name") for v in self.variables if v.get("causality") == "output"]
+        self.parameters = [v.get("name") for v in self.variables if v.get("causality") == "parameter"]
         self.reference = {v.get("name"): int(v.get("valueReference")) for v in self.variables}
         self.messages: list[tuple[int, str]] = []
 
@@ -77,14 +78,16 @@ class Fmu:
         f.fmi2FreeFMUstate.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]
         f.fmi2SetFMUstate.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
 
-    def instantiate(self, name: str = "instance", guid: str | None = None):
+    def instantiate(self, name: str = "instance", guid: str | None = None, parameters: dict[str, float] | None = None):
         guid = guid if guid is not None else self.description.get("guid")
         c = self.library.fmi2Instantiate(name.encode(), CO_SIMULATION, guid.encode(), b"file:///", ctypes.byref(self.callbacks),
                                          0, 0)
         if c:
             assert self.library.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
             assert self.library.fmi2EnterInitializationMode(c) == OK
-            assert self.library.fmi2ExitInitializationMode(c) == OK
+            if parameters:
+                assert self.set(c, parameters) == OK
+            assert self.library.fmi2ExitInitializationMode(c) == OK, self.messages
         return c
 
     def set(self, c, row: dict[str, float]) -> int:
@@ -275,9 +278,12 @@ def test_model_description_follows_the_standard(world, fmus):
     # Structured names (FMI 2.0 section 2.2.9): identifiers, each with optional array indices, joined by dots.
     part = r"[A-Za-z_][A-Za-z0-9_]*(\[[0-9]+(,[0-9]+)*\])?"
     assert all(re.fullmatch(rf"{part}(\.{part})*", n) for n in names), [n for n in names if not re.fullmatch(rf"{part}(\.{part})*", n)]
-    # The run-time parameters are not variables of the FMU yet (docs/fmu.md).
-    described = [line.split("  ") for line in run_worldc("describe", str(world)).stdout.splitlines()
-                 if not line.startswith(("#", "parameter ")) and line.split("  ")[1] != "t"]
+    # The inputs and outputs in describe's order, then its run-time parameters (their value references
+    # follow the outputs').
+    lines = [line.split("  ") for line in run_worldc("describe", str(world)).stdout.splitlines()
+             if not line.startswith("#") and line.split("  ")[1] != "t"]
+    described = [d for d in lines if d[0] != "parameter"] + [d[:3] + [d[3].rsplit(", default ", 1)[0]] for d in lines
+                                                            if d[0] == "parameter"]
     # describe's column NAME.k of an array's element k is the variable NAME[k].
     assert [(d[0], re.sub(r"\.(\d+)$", r"[\1]", d[1]), d[2]) for d in described] == [
         (v.get("causality"), v.get("name"), v.find("Real").get("unit")) for v in variables]
@@ -286,7 +292,11 @@ def test_model_description_follows_the_standard(world, fmus):
     for v in variables:
         causality, variability, initial = v.get("causality"), v.get("variability"), v.get("initial")
         real = v.find("Real")
-        assert variability == "continuous" and causality in ("input", "output")
+        assert causality in ("input", "output", "parameter")
+        if causality == "parameter":  # fixed or tunable, with its start value (initial exact, FMI 2.0 table)
+            assert variability in ("fixed", "tunable") and initial == "exact" and real.get("start") is not None
+            continue
+        assert variability == "continuous"
         if causality == "input":  # an input needs a start value and no initial attribute
             assert initial is None and real.get("start") is not None
         else:  # an output: initial exact (with its start) or calculated (without)
@@ -331,3 +341,43 @@ def test_a_world_without_variables_has_no_fmu(tmp_path):
     done = run_worldc("build", "--fmu", str(tmp_path / "bare.world"), "-o", str(tmp_path / "out"))
     assert done.returncode == 1 and "an FMU has at least one variable" in done.stderr and not (tmp_path / "out").exists()
     assert run_worldc("build", str(tmp_path / "bare.world"), "-o", str(tmp_path / "out")).returncode == 0  # a world still
+
+
+def test_parameters_are_set_before_initialization_as_run_sets_them(fmus, tmp_path, cache):
+    """The world's run-time parameters are fixed parameters of the FMU, starting at describe's defaults:
+    set before fmi2ExitInitializationMode, they give what `worldc run --param` gives; set after it, they
+    are refused; a value out of its domain fails fmi2ExitInitializationMode, naming the field."""
+    fmu = fmus["refueling"]
+    assert fmu.parameters[:2] == ["TankerVortices.mass", "Turbulence.seed"]
+    settings = {"TankerVortices.mass": 240000.0, "Turbulence.seed": 8.0}
+    columns, rows = _rows(REFUELING, 20, seed=11)
+    with open(tmp_path / "in.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["t"] + columns)
+        writer.writerows([[repr(0.01 * k)] + [repr(row[c]) for c in columns] for k, row in enumerate(rows)])
+    done = run_worldc("run", str(REFUELING), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"),
+                      "--param", "TankerVortices.mass=240000", "--param", "Turbulence.seed=8", env=cache)
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "out.csv") as handle:
+        expected = [{re.sub(r"\.(\d+)$", r"[\1]", k): float(v) for k, v in r.items()} for r in csv.DictReader(handle)]
+    c = fmu.instantiate("with parameters")
+    assert fmu.get(c, fmu.parameters[:2]) == [120000.0, 7.0]  # the defaults, until set
+    fmu.library.fmi2FreeInstance(c)
+    c = fmu.instantiate("with parameters", parameters=settings)
+    assert fmu.get(c, list(settings)) == list(settings.values())
+    for k, row in enumerate(rows):
+        assert fmu.step(c, row, 0.01 * k) == OK, fmu.messages
+        assert all(_close(g, expected[k][n]) for n, g in zip(fmu.outputs, fmu.get(c, fmu.outputs))), k
+    fmu.messages.clear()
+    assert fmu.set(c, {"Turbulence.seed": 9.0}) == ERROR
+    assert "'Turbulence.seed' is a fixed parameter" in fmu.messages[-1][1]
+    fmu.library.fmi2FreeInstance(c)
+    for bad, message in (({"Turbulence.sigma.y": -1.0}, "'Turbulence' sigma.y is outside its domain [0, 1e5] m/s"),
+                         ({"Turbulence.seed": 2.5}, "parameter 'Turbulence.seed' is a whole number from 0")):
+        c = fmu.library.fmi2Instantiate(b"bad", CO_SIMULATION, fmu.description.get("guid").encode(), b"file:///",
+                                        ctypes.byref(fmu.callbacks), 0, 0)
+        assert fmu.library.fmi2EnterInitializationMode(c) == OK and fmu.set(c, bad) == OK
+        fmu.messages.clear()
+        assert fmu.library.fmi2ExitInitializationMode(c) == ERROR
+        assert message in fmu.messages[-1][1], fmu.messages
+        fmu.library.fmi2FreeInstance(c)

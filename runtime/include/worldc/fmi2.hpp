@@ -68,12 +68,17 @@ struct Model {
   const char* guid;            ///< the modelDescription.xml's guid, which fmi2Instantiate checks
   unsigned inputs;             ///< number of real inputs
   unsigned outputs;            ///< number of real outputs
-  const char* const* names;    ///< the inputs' names, then the outputs': for messages
+  unsigned parameters;         ///< number of run-time parameters (fixed: set before initialization)
+  const char* const* names;    ///< the inputs' names, then the outputs', then the parameters'
   void* (*make)();             ///< a new state (the world and its inputs), 0 if memory is short
   void* (*copy)(const void*);  ///< a new copy of a state, 0 if memory is short
   void (*assign)(void* to, const void* from);
   void (*destroy)(void*);
   void (*step)(void* state, const double* in, double* out, Status& status);
+  /// Sets parameter k of the state's next Parameters; false if it cannot take the value (a seed).
+  bool (*set_parameter)(void* state, int k, double value);
+  double (*get_parameter)(const void* state, int k);  ///< parameter k of a new state: its default
+  void (*reset)(void* state, Status& status);  ///< World::reset with the state's next Parameters
 };
 
 }  // namespace fmi2
