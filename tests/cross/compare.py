@@ -21,8 +21,8 @@ processor's cos() moves them by more than 1e-12 of themselves. A processor that 
 differs (the comparison can tell); --unity compiles each program as one translation unit (the same
 code, a third of the compile time; the results are the same bits on x86-64). Exit 1 with the
 differing targets and columns, 0 when every target agrees. tests/cross/run.sh installs the compilers
-and runs every target and the findings; tests/run.sh runs armhf and x86-64 clang++ without exceptions
-and RTTI for -march=haswell, with x86-64 g++'s fused multiply-adds as the control (ctest cross.refueling).
+and runs every target, the findings and the control; tests/run.sh runs armhf and x86-64 clang++ without
+exceptions and RTTI for -march=haswell (ctest cross.refueling).
 """
 from __future__ import annotations
 

@@ -8,7 +8,7 @@ set -eu
 cd "$(dirname "$0")/../.."
 .ci/setup-debian --cross
 status=0
-/usr/bin/python3 tests/cross/compare.py --findings "$@" || status=1
+/usr/bin/python3 tests/cross/compare.py --findings --control "haswell fused" "$@" || status=1
 for toolchain in cmake/toolchains/*.cmake; do
   /usr/bin/python3 tests/cross/check_toolchain.py "$toolchain" "build/toolchain-$(basename "$toolchain" .cmake)" || status=1
 done
