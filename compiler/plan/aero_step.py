@@ -59,6 +59,13 @@ class AeroPlanning:
             value = Input((name, "density"))
             columns.append(Column(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", value))
             checks.append(Check(check_call("density", value, name, "density")))
+        elif density.kind == "parameter":  # a run-time parameter (World::reset), read each step
+            self.parameter_groups.append(InputGroup(name, (Variable(T("double"), "density", "air density [kg/m^3]"),)))
+            read = Field(Field(Local("parameters"), name), "density")
+            self.parameter_columns.append(Column(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", read))
+            self.parameter_defaults.append(Assign(Field(Member(name), "density"), Number(density.values[0])))
+            self.parameter_checks.append(Do(check_call("density", read, name, "density")))
+            value = Field(Field(Member("parameters_"), name), "density")
         else:
             value = Number(density.values[0])
         lines.append(Do(Method(line, "step", (Member(binding.winds_member), motion, value))))

@@ -99,7 +99,10 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
         groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
-        parameter_groups, parameter_columns, parameter_defaults, parameter_checks = [], [], [], []
+        # Run-time parameters, of the winds here and of the aero elements (_aero_step).
+        self.parameter_groups, self.parameter_columns, self.parameter_defaults, self.parameter_checks = [], [], [], []
+        parameter_groups, parameter_columns = self.parameter_groups, self.parameter_columns
+        parameter_defaults, parameter_checks = self.parameter_defaults, self.parameter_checks
         for wind in self.world.winds:
             binding = plan_wind.bind(wind, self._name(naming.wind_field(wind.name)))
             winds.append(binding)

@@ -147,7 +147,17 @@ def _density(ctx: Context, prop: syntax.Property) -> model.WindParameter | None:
     args = prop.args
     if len(args) == 1 and isinstance(args[0], syntax.Word) and args[0].text == "input":
         return model.WindParameter("density", "input", None, None, prop.name.span, args[0].span)
-    value = ctx.scalar(prop, "density", "air density, or 'input'")
+    if args and isinstance(args[0], syntax.Word) and args[0].text == "parameter":  # a run-time parameter: its default
+        if len(args) == 1:
+            ctx.sink.error("E311", "'parameter' needs the default after it, e.g. 'density parameter 0.55 kg/m^3'", args[0].span)
+            return None
+        default = _density(ctx, syntax.Property(prop.name, args[1:], prop.span))
+        if default is None or default.kind != "constant":
+            if default is not None:
+                ctx.sink.error("E311", "the default of a parameter is a value, not 'input'", args[1].span)
+            return None
+        return model.WindParameter("density", "parameter", default.values, None, prop.name.span, args[0].span)
+    value = ctx.scalar(prop, "density", "air density, 'input' or 'parameter VALUE'")
     if value is None:
         return None
     if value <= 0:

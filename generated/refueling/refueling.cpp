@@ -59,6 +59,7 @@ Parameters::Parameters()
     Turbulence.sigma.z = 0.7;
     VerticalGust.start = 0.0;
     VerticalGust.design_velocity = 8.0;
+    ReceiverAero.density = 0.55;
 }
 
 View::View()
@@ -521,7 +522,7 @@ void View::step(const Inputs& inputs)
     }
     aero_ReceiverAero_.step(aero_wind_ReceiverAero_,
                             twist_ECEF_ReceiverAero_.rotated(R_ECEF_ReceiverBody_.transpose()),
-                            0.55);
+                            parameters_.ReceiverAero.density);
 }
 
 World::World()
@@ -621,6 +622,8 @@ void World::reset(const Parameters& parameters, worldc::Status& status)
                          "start", "[-1e9, 1e9] m", status);
     worldc::check_within(parameters.VerticalGust.design_velocity, -100000.0, 100000.0,
                          "VerticalGust", "design_velocity", "[-1e5, 1e5] m/s", status);
+    worldc::check_within(parameters.ReceiverAero.density, 1.0e-6, 100.0, "ReceiverAero", "density",
+                         "[1e-6, 100] kg/m^3", status);
     if (status.is_ok()) {
         view_.reset(parameters);
     }

@@ -127,6 +127,9 @@ struct VerticalGust {
     double start;  // x of the gust's front in the field's coordinates [m]
     double design_velocity;  // the peak velocity of the air (true airspeed) [m/s]
 };
+struct ReceiverAero {
+    double density;  // air density [kg/m^3]
+};
 }  // namespace parameters
 
 struct Parameters {
@@ -134,6 +137,7 @@ struct Parameters {
     parameters::TankerVortices TankerVortices;
     parameters::Turbulence Turbulence;
     parameters::VerticalGust VerticalGust;
+    parameters::ReceiverAero ReceiverAero;
 };
 
 // ---- Query results.

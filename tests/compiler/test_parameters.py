@@ -54,7 +54,8 @@ def test_run_sets_parameters_for_a_run(tmp_path, cache):
     inputs = _inputs(tmp_path)
     outputs = {}
     for name, settings in (("plain", []), ("defaults", ["--param", "Turbulence.seed=7", "--param", "TankerVortices.mass=120000"]),
-                           ("seed", ["--param", "Turbulence.seed=8"]), ("heavy", ["--param", "TankerVortices.mass=240000"])):
+                           ("seed", ["--param", "Turbulence.seed=8"]), ("heavy", ["--param", "TankerVortices.mass=240000"]),
+                           ("dense", ["--param", "ReceiverAero.density=1.1"])):
         done = run_worldc("run", str(REFUELING), "--inputs", str(inputs), "-o", str(tmp_path / f"{name}.csv"), *settings, env=cache)
         assert done.returncode == 0, done.stderr
         outputs[name] = _rows(tmp_path / f"{name}.csv")
@@ -68,6 +69,14 @@ def test_run_sets_parameters_for_a_run(tmp_path, cache):
     for a, b in zip(outputs["plain"], outputs["heavy"]):
         for c in wake:
             assert math.isclose(b[c], 2.0 * a[c], rel_tol=1e-12, abs_tol=1e-12), c
+    # The lifting line's forces are rho V Gamma per strip, its circulation independent of rho: twice the
+    # density (an aero element's parameter), twice the delta wrench, the wind unchanged.
+    delta = [c for c in outputs["plain"][0] if c.startswith("receiver_delta.")]
+    for a, b in zip(outputs["plain"], outputs["dense"]):
+        for c in delta:
+            assert math.isclose(b[c], 2.0 * a[c], rel_tol=1e-12, abs_tol=1e-9), c
+        assert all(a[c] == b[c] for c in wake + turbulence)
+    assert any(abs(a[c]) > 1.0 for a in outputs["plain"] for c in delta)
     # A file of settings is the same as the options.
     (tmp_path / "study.params").write_text("# approach 12\nTurbulence.seed = 8   # another realisation\n\n")
     done = run_worldc("run", str(REFUELING), "--inputs", str(inputs), "-o", str(tmp_path / "file.csv"),
