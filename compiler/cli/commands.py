@@ -142,8 +142,8 @@ def command_describe(args) -> int:
 def describe_lines(world_plan) -> list[str]:
     """One line per run-time parameter (`run --param NAME=VALUE`), then one per CSV column: direction,
     name, unit, meaning. `t` comes first in both files."""
-    lines = [f"parameter  {c.name}  {c.unit}  {c.description}, default {_default(d)}"
-             for c, d in zip(world_plan.parameter_columns, world_plan.parameter_defaults)]
+    lines = [f"parameter  {p.column.name}  {p.column.unit}  {p.column.description}, default {p.default}"
+             for p in world_plan.parameters]
     lines.append("input  t  s  time of the step (copied to the output)")
     columns = emit.described_columns(world_plan)
     lines += [f"input  {name}  {unit}  {meaning}" for direction, name, unit, meaning in columns if direction == "input"]
@@ -153,12 +153,6 @@ def describe_lines(world_plan) -> list[str]:
         if not query.output_columns:
             lines.append(f"# {query.name}: {query.description}; it takes an array, so it is in the C++ API only, not in run's CSV")
     return lines
-
-
-def _default(assignment) -> str:
-    """The default of a parameter (its assignment in Parameters::Parameters), as run's --param takes it."""
-    value = assignment.value
-    return str(value.value) if hasattr(value, "suffix") else repr(value.value)
 
 
 def command_run(args) -> int:
@@ -189,8 +183,8 @@ _NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")
 def _parameters(world_plan, given: list[tuple[str, str]]) -> list[str] | None:
     """run's NAME=VALUE settings, checked against the world's parameters (their domains are checked by
     World::reset); None after printing what is wrong with them."""
-    names = [c.name for c in world_plan.parameter_columns]
-    whole = {c.name for c, d in zip(world_plan.parameter_columns, world_plan.parameter_defaults) if hasattr(d.value, "suffix")}
+    names = [p.column.name for p in world_plan.parameters]
+    whole = {p.column.name for p in world_plan.parameters if p.whole}
     settings, seen, ok = [], {}, True
     for where, text in given:
         name, equals, value = (part.strip() for part in text.partition("="))

@@ -82,10 +82,9 @@ def fmu_files(plan, world_files: dict[str, str], runtime_sources: list[str]) -> 
                       for k, (direction, name, unit, meaning) in enumerate(columns))
     # Then the run-time parameters, whose value references follow the outputs' (those of a world
     # without parameters stay what they were).
-    defaults = [d.value for d in plan.parameter_defaults]
-    variables += tuple(Variable(variable_name(c.name), len(variables) + k, "parameter", c.unit, c.description, len(variables) + k + 1,
-                                "fixed", "exact", str(v.value) if hasattr(v, "suffix") else repr(v.value))
-                       for k, (c, v) in enumerate(zip(plan.parameter_columns, defaults)))
+    variables += tuple(Variable(variable_name(p.column.name), len(variables) + k, "parameter", p.column.unit, p.column.description,
+                                len(variables) + k + 1, "fixed", "exact", p.default)
+                       for k, p in enumerate(plan.parameters))
     used = sorted({v.unit for v in variables})
     unknown = [u for u in used if u not in units.SI_BASE_UNITS]
     if unknown:  # a unit kind added without its base units: worldc's mistake, not the user's

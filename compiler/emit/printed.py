@@ -149,8 +149,7 @@ def _columns(spell: Speller, items) -> tuple[Column, ...]:
 def driver(plan) -> Driver:
     """The driver's part of the plan, spelled (the world's functions are not: the driver only calls them)."""
     spell = Speller(plan.namespace)
-    parameters = tuple(zip(_columns(spell, plan.parameter_columns),
-                           (isinstance(d.value, ir.Integer) for d in plan.parameter_defaults)))
+    parameters = tuple(zip(_columns(spell, [p.column for p in plan.parameters]), (p.whole for p in plan.parameters)))
     return Driver(plan.source_path, plan.regenerate, plan.header, plan.namespace, _columns(spell, plan.input_columns),
                   tuple(_driver_query(spell, q) for q in plan.queries), parameters)
 

@@ -61,10 +61,7 @@ class AeroPlanning:
             checks.append(Check(check_call("density", value, name, "density")))
         elif density.kind == "parameter":  # a run-time parameter (World::reset), read each step
             self.parameter_groups.append(InputGroup(name, (Variable(T("double"), "density", "air density [kg/m^3]"),)))
-            read = Field(Field(Local("parameters"), name), "density")
-            self.parameter_columns.append(Column(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", read))
-            self.parameter_defaults.append(Assign(Field(Member(name), "density"), Number(density.values[0])))
-            self.parameter_checks.append(Do(check_call("density", read, name, "density")))
+            self._parameter(f"{name}.density", "kg/m^3", f"air density (aero element '{name}')", "density", Number(density.values[0]))
             value = Field(Field(Member("parameters_"), name), "density")
         else:
             value = Number(density.values[0])

@@ -29,10 +29,10 @@ from . import sources as plan_sources
 from . import wind as plan_wind
 from .aero_step import AeroPlanning
 from .inputs import InputPlanning
-from .ir import VEC3, Assign, Comment, Do, Field, FrameTag, Input, Invoke, Local, Make, Member, T, Variable
+from .ir import VEC3, Assign, Comment, Do, Field, FrameTag, Input, Integer, Invoke, Local, Make, Member, T, Variable
 from .poses import PosePlanning, _Part, _Pose
 from .queries import QueryPlanning
-from .records import Check, Column, FramePlan, InputGroup, Plan, Section, _blocks, _body, check_call
+from .records import Check, Column, FramePlan, InputGroup, Parameter, Plan, Section, _blocks, _body, check_call
 from .twists import TwistPlanning
 
 
@@ -99,10 +99,8 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
         groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
-        # Run-time parameters, of the winds here and of the aero elements (_aero_step).
-        self.parameter_groups, self.parameter_columns, self.parameter_defaults, self.parameter_checks = [], [], [], []
-        parameter_groups, parameter_columns = self.parameter_groups, self.parameter_columns
-        parameter_defaults, parameter_checks = self.parameter_defaults, self.parameter_checks
+        # Run-time parameters, of the winds here and of the aero elements (_aero_step): _parameter.
+        self.parameter_groups, self.parameters, self.parameter_defaults, self.parameter_checks = [], [], [], []
         for wind in self.world.winds:
             binding = plan_wind.bind(wind, self._name(naming.wind_field(wind.name)))
             winds.append(binding)
@@ -114,19 +112,9 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                 columns.append(Column(column, unit, f"{meaning} (wind '{wind.name}')", Input(path)))
                 checks.append(Check(check_call(domain, Input(path), wind.name, ".".join(path[1:]))))
             if binding.parameter_fields:
-                parameter_groups.append(InputGroup(wind.name, binding.parameter_fields))
+                self.parameter_groups.append(InputGroup(wind.name, binding.parameter_fields))
             for name, unit, meaning, domain, default in binding.parameters:
-                path = name.split(".")
-                read = Local("parameters")
-                for part in path:
-                    read = Field(read, part)
-                parameter_columns.append(Column(name, unit, f"{meaning} (wind '{wind.name}')", read))
-                target = Member(path[0])
-                for part in path[1:]:
-                    target = Field(target, part)
-                parameter_defaults.append(Assign(target, default))
-                if domain:
-                    parameter_checks.append(Do(check_call(domain, read, wind.name, ".".join(path[1:]))))
+                self._parameter(name, unit, f"{meaning} (wind '{wind.name}')", domain, default)
         self.aero_bindings = {a.name: self._aero_binding(a) for a in self.world.aeros}
         queries = [self._query(q) for q in self.world.queries]
         aeros = [self._aero_step(a, groups, defaults, columns, checks) for a in self.world.aeros]
@@ -206,10 +194,10 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             step_body=_body(step, "step", (Local("inputs"),), reads=step_reads),
             check_body=_body([[*c.setup, Do(c.call)] for c in checks], "check", (Local("inputs"), Local("status")),
                              reads=[True] * len(checks)),
-            parameter_groups=tuple(parameter_groups),
-            parameter_columns=tuple(parameter_columns),
-            parameter_defaults=tuple(parameter_defaults),
-            parameter_checks=tuple(parameter_checks),
+            parameter_groups=tuple(self.parameter_groups),
+            parameters=tuple(self.parameters),
+            parameter_defaults=tuple(self.parameter_defaults),
+            parameter_checks=tuple(self.parameter_checks),
             reset_statements=tuple(s for w in winds for s in ([Comment(f"wind '{w.name}'"), *w.on_reset] if w.on_reset else [])),
             dependencies=tuple(dict.fromkeys([w.parameters["file"].text for w in self.world.winds if "file" in w.parameters]
                                              + [s.geometry for s in self.world.surfaces if s.geometry is not None])),
@@ -220,6 +208,22 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                       self.operations):
             table.clear()
         return plan
+
+
+    def _parameter(self, name: str, unit: str, description: str, domain: str, default) -> None:
+        """Run-time parameter NAME (ELEMENT.FIELD[.COMPONENT]): its record, its default in
+        Parameters::Parameters and, with a domain, its check in World::reset."""
+        path = name.split(".")
+        read, target = Local("parameters"), Member(path[0])
+        for part in path:
+            read = Field(read, part)
+        for part in path[1:]:
+            target = Field(target, part)
+        whole = isinstance(default, Integer)
+        self.parameters.append(Parameter(Column(name, unit, description, read), str(default.value) if whole else repr(default.value), whole))
+        self.parameter_defaults.append(Assign(target, default))
+        if domain:
+            self.parameter_checks.append(Do(check_call(domain, read, path[0], ".".join(path[1:]))))
 
 
 def _summary(frame: model.Frame) -> str:

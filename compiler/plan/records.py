@@ -60,6 +60,17 @@ class Column:
 
 
 @value
+class Parameter:
+    """One run-time parameter: describe's and run's name (column.read: where a driver writes it, on a
+    Parameters named `parameters`), its default as describe, run and the FMU write it, and whether it
+    is a whole number (a seed)."""
+
+    column: Column
+    default: str
+    whole: bool
+
+
+@value
 class MemberBlock:
     """A base class of the View that holds BLOCK_MEMBERS members of a large section (the View's functions
     name them as its own)."""
@@ -213,12 +224,12 @@ class Plan:
     constructor_body: Body  # View::View
     step_body: Body  # View::step
     check_body: Body  # the checks of World::synchronize
-    # Run-time parameters (World::reset): their groups, describe's and run's names (read: where the
-    # driver writes one), the defaults of Parameters::Parameters, the checks of World::reset (on the
-    # argument `parameters`) and the statements of View::reset after it stores them.
+    # Run-time parameters (World::reset): their groups, each parameter, the defaults of
+    # Parameters::Parameters, the checks of World::reset (on the argument `parameters`) and the
+    # statements of View::reset after it stores them.
     parameter_groups: tuple[InputGroup, ...] = ()
-    parameter_columns: tuple[Column, ...] = ()
-    parameter_defaults: tuple = ()
+    parameters: tuple[Parameter, ...] = ()
+    parameter_defaults: tuple = ()  # the statements of Parameters::Parameters
     parameter_checks: tuple = ()
     reset_statements: tuple = ()
     dependencies: tuple[str, ...] = ()  # the files the world reads (grids, sections), as named, for the depfile

@@ -70,16 +70,20 @@ def bind(wind: model.Wind, member: str) -> WindBinding:
         if given is None or given.kind not in ("input", "parameter"):
             continue
         unit = units.SI_UNIT[parameter.unit]
-        into, rows = (fields, columns) if given.kind == "input" else (parameter_fields, parameter_rows)
-        extra = () if given.kind == "input" else (constant(parameter, given.values),)
+        into = fields if given.kind == "input" else parameter_fields
         if parameter.shape == "vector":
             into.append(Variable(T("cartesian"), parameter.name, f"{parameter.meaning} [{unit}]"))
-            rows += [(f"{wind.name}.{parameter.name}.{c}", unit, f"{c} of {parameter.meaning}", parameter.domain,
-                      *(Number(given.values[k]) for _ in extra)) for k, c in enumerate("xyz")]
+            rows = [(f"{wind.name}.{parameter.name}.{c}", unit, f"{c} of {parameter.meaning}", parameter.domain, k)
+                    for k, c in enumerate("xyz")]
         else:
             kind = "unsigned_long" if parameter.shape == "integer" else "double"
             into.append(Variable(T(kind), parameter.name, f"{parameter.meaning}" + (f" [{unit}]" if parameter.shape != "integer" else "")))
-            rows.append((f"{wind.name}.{parameter.name}", unit, parameter.meaning, parameter.domain, *extra))
+            rows = [(f"{wind.name}.{parameter.name}", unit, parameter.meaning, parameter.domain, 0)]
+        if given.kind == "input":
+            columns += [row[:4] for row in rows]
+        else:  # with its default: the component's value, or the number or seed
+            parameter_rows += [(*row[:4], Number(given.values[row[4]]) if parameter.shape == "vector" else constant(parameter, given.values))
+                               for row in rows]
 
     initializer, statements = spec.bind(wind, value, field)
     data_name, data = (naming.grid_data(wind.name), tuple(wind.grid.values)) if wind.grid is not None else ("", ())

@@ -81,18 +81,16 @@ ULPS, PERTURBATIONS = 2, 4
 FIXED = ("t", "time_step")  # columns never perturbed: the time, and the step (0 on the first row)
 
 
-def sources(folder: Path) -> list[Path]:
+def sources(plan, folder: Path) -> list[Path]:
     """The world, its CSV driver and the runtime's sources, as `worldc run` compiles them."""
-    _, plan = pipeline.plan_world(str(WORLD))
     files = emit.emit_world(plan)
     files["main.cpp"] = emit.emit_driver(plan)
     emit.write_files(folder, files)
     return [folder / n for n in sorted(files) if n.endswith(".cpp")] + sorted((ROOT / "runtime" / "src").glob("*.cpp"))
 
 
-def inputs(path: Path, steps: int) -> None:
+def inputs(plan, path: Path, steps: int) -> None:
     """A refueling approach: every input column of the world, smooth in time, around 45 deg N at 7600 m."""
-    _, plan = pipeline.plan_world(str(WORLD))
     columns = [c.name for c in plan.input_columns] + [c.name for q in plan.queries for c in q.argument_columns]
     rows = []
     for k in range(steps):
@@ -214,10 +212,11 @@ def main(argv: list[str]) -> int:
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="worldc-cross-"))
     folder.mkdir(parents=True, exist_ok=True)
     try:
-        units = sources(folder / "src")
+        _, plan = pipeline.plan_world(str(WORLD))
+        units = sources(plan, folder / "src")
         if args.unity:
             units = unity(units, folder)
-        inputs(folder / "in.csv", args.steps)
+        inputs(plan, folder / "in.csv", args.steps)
         for seed in range(PERTURBATIONS):
             perturbed(folder / "in.csv", folder / f"moved{seed}.csv", seed)
         everything = {REFERENCE: TARGETS[REFERENCE], **chosen, **known}
