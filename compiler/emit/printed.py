@@ -102,6 +102,7 @@ class World:
     input_groups: tuple[Group, ...]  # title: the struct's name
     inputs_parts: tuple[str, ...]  # private functions of Inputs
     parameter_groups: tuple[Group, ...]  # the run-time parameters' structs (title: the wind's name)
+    parameter_count: int  # the run-time parameters by index (parameter_name, set_parameter)
     queries: tuple[Query, ...]
     blocks: tuple[Group, ...]  # base classes of the View (title: the class name)
     private_functions: tuple[Declared, ...]  # the View's private member functions besides step
@@ -179,7 +180,7 @@ def world(plan) -> World:
         surfaces=plan.surfaces, winds=plan.winds,
         wgs84_frames=tuple(spell.type(ir.FrameTag(f.name, qualified=True)) for f in plan.wgs84_frames),
         input_groups=groups, inputs_parts=tuple(p.name for p in plan.inputs_body.parts), parameter_groups=parameter_groups,
-        queries=queries,
+        parameter_count=len(plan.parameters), queries=queries,
         blocks=blocks, private_functions=tuple(private), sections=sections,
         check_parts=check_parts, sources=sources)
 
@@ -230,13 +231,49 @@ def _data(spell: Speller, plan) -> tuple[tuple[str, ...], ...]:
     return tuple(blocks)
 
 
+def _parameters_by_index(spell: Speller, plan) -> list[Definition]:
+    """parameter_name, parameter_unit, set_parameter and get_parameter: the run-time parameters by
+    index, in describe's order, for a host that chooses them from text (run's driver, the FMU, a campaign)."""
+    columns = [(p, spell.expr(p.column.read)) for p in plan.parameters]
+
+    def table(name: str, texts: list[str]) -> Definition:
+        rows = tuple(f"    {cpp.string(t)}," for t in texts)
+        return Definition(f"const char* {name}(int index)", "",
+                          ("const char* const texts[] = {", *rows, "    0", "};",
+                           "return index >= 0 && index < parameter_count ? texts[index] : 0;"))
+
+    set_lines = ["switch (index) {"]
+    get_lines = ["switch (index) {"]
+    for k, (p, expr) in enumerate(columns):
+        set_lines.append(f"case {k}:")
+        get_lines.append(f"case {k}:")
+        if p.whole:
+            set_lines += ["    if (!(value >= 0.0 && value <= 4294967295.0)) {", "        return false;  // a whole number of 32 bits",
+                          "    }", "    if (value != static_cast<double>(static_cast<unsigned long>(value))) {",
+                          "        return false;", "    }",
+                          f"    {expr} = static_cast<unsigned long>(value);"]
+            get_lines.append(f"    return static_cast<double>({expr});")
+        else:
+            set_lines.append(f"    {expr} = value;")
+            get_lines.append(f"    return {expr};")
+        set_lines.append("    return true;")
+    unused = () if columns else ("    (void)parameters;", "    (void)value;")
+    set_lines += ["default:", *unused, "    return false;", "}"]
+    get_lines += ["default:", *unused[:1], "    return 0.0;", "}"]
+    return [table("parameter_name", [p.column.name for p, _ in columns]),
+            table("parameter_unit", [p.column.unit for p, _ in columns]),
+            Definition("bool set_parameter(Parameters& parameters, int index, double value)", "", tuple(set_lines)),
+            Definition("double get_parameter(const Parameters& parameters, int index)", "", tuple(get_lines))]
+
+
 def _definitions(spell: Speller, plan, unit) -> list[Definition]:
     """The definitions of one unit of plan_sources (a function, or the two of World)."""
     item = unit.item
     kind = unit.kind
     if kind == "inputs":
         return [Definition("Inputs::Inputs()", "", tuple(spell.statements(plan.inputs_body.statements))),
-                Definition("Parameters::Parameters()", "", tuple(spell.statements(plan.parameter_defaults)))]
+                Definition("Parameters::Parameters()", "", tuple(spell.statements(plan.parameter_defaults))),
+                *_parameters_by_index(spell, plan)]
     if kind == "view":
         initializers = ", ".join(f"{member}({spell.expr(value)})" for member, value in plan.initializers)
         return [Definition("View::View()", initializers, tuple(spell.statements(plan.constructor_body.statements)))]

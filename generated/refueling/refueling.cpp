@@ -62,6 +62,100 @@ Parameters::Parameters()
     ReceiverAero.density = 0.55;
 }
 
+const char* parameter_name(int index)
+{
+    const char* const texts[] = {
+        "TankerVortices.mass",
+        "Turbulence.seed",
+        "Turbulence.sigma.x",
+        "Turbulence.sigma.y",
+        "Turbulence.sigma.z",
+        "VerticalGust.start",
+        "VerticalGust.design_velocity",
+        "ReceiverAero.density",
+        0
+    };
+    return index >= 0 && index < parameter_count ? texts[index] : 0;
+}
+
+const char* parameter_unit(int index)
+{
+    const char* const texts[] = {
+        "kg",
+        "1",
+        "m/s",
+        "m/s",
+        "m/s",
+        "m",
+        "m/s",
+        "kg/m^3",
+        0
+    };
+    return index >= 0 && index < parameter_count ? texts[index] : 0;
+}
+
+bool set_parameter(Parameters& parameters, int index, double value)
+{
+    switch (index) {
+    case 0:
+        parameters.TankerVortices.mass = value;
+        return true;
+    case 1:
+        if (!(value >= 0.0 && value <= 4294967295.0)) {
+            return false;  // a whole number of 32 bits
+        }
+        if (value != static_cast<double>(static_cast<unsigned long>(value))) {
+            return false;
+        }
+        parameters.Turbulence.seed = static_cast<unsigned long>(value);
+        return true;
+    case 2:
+        parameters.Turbulence.sigma.x = value;
+        return true;
+    case 3:
+        parameters.Turbulence.sigma.y = value;
+        return true;
+    case 4:
+        parameters.Turbulence.sigma.z = value;
+        return true;
+    case 5:
+        parameters.VerticalGust.start = value;
+        return true;
+    case 6:
+        parameters.VerticalGust.design_velocity = value;
+        return true;
+    case 7:
+        parameters.ReceiverAero.density = value;
+        return true;
+    default:
+        return false;
+    }
+}
+
+double get_parameter(const Parameters& parameters, int index)
+{
+    switch (index) {
+    case 0:
+        return parameters.TankerVortices.mass;
+    case 1:
+        return static_cast<double>(parameters.Turbulence.seed);
+    case 2:
+        return parameters.Turbulence.sigma.x;
+    case 3:
+        return parameters.Turbulence.sigma.y;
+    case 4:
+        return parameters.Turbulence.sigma.z;
+    case 5:
+        return parameters.VerticalGust.start;
+    case 6:
+        return parameters.VerticalGust.design_velocity;
+    case 7:
+        return parameters.ReceiverAero.density;
+    default:
+        return 0.0;
+    }
+}
+
 View::View()
     : wind_TankerVortices_(worldc::wind::hallock_burnham), wind_Turbulence_(7ul),
       aero_ReceiverAero_(make_aero_ReceiverAero())

@@ -54,6 +54,41 @@ Parameters::Parameters()
 {
 }
 
+const char* parameter_name(int index)
+{
+    const char* const texts[] = {
+        0
+    };
+    return index >= 0 && index < parameter_count ? texts[index] : 0;
+}
+
+const char* parameter_unit(int index)
+{
+    const char* const texts[] = {
+        0
+    };
+    return index >= 0 && index < parameter_count ? texts[index] : 0;
+}
+
+bool set_parameter(Parameters& parameters, int index, double value)
+{
+    switch (index) {
+    default:
+        (void)parameters;
+        (void)value;
+        return false;
+    }
+}
+
+double get_parameter(const Parameters& parameters, int index)
+{
+    switch (index) {
+    default:
+        (void)parameters;
+        return 0.0;
+    }
+}
+
 View::View()
 {
     worldc::rotation_from_euler321(worldc::euler321(1.3089969389957472, 0.0, 0.0),

@@ -77,6 +77,17 @@ struct Parameters {
     Parameters();
 };
 
+// The run-time parameters by index, 0 to parameter_count - 1, named as `worldc describe` names them
+// (a vector's components are three parameters), for a host that chooses them from text: run's
+// --param, the FMU, a campaign. The domains are World::reset's to check.
+const int parameter_count = 0;
+const char* parameter_name(int index);  // 0 beyond the last
+const char* parameter_unit(int index);  // SI, as describe prints it; 0 beyond the last
+// Sets one in parameters: false for an index beyond the last or, for a whole-number parameter (a
+// seed), a value that is not a whole number from 0 to 2^32 - 1.
+bool set_parameter(Parameters& parameters, int index, double value);
+double get_parameter(const Parameters& parameters, int index);  // 0 beyond the last
+
 // ---- Query results.
 typedef worldc::Position<frame::Target, frame::Camera, frame::Camera> target_in_camera_type;
 typedef worldc::Pose<frame::Camera, frame::Airfield, frame::Airfield> camera_pose_type;

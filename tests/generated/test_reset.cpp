@@ -69,6 +69,41 @@ TEST(Reset, AParameterTakesEffect) {
   }
 }
 
+TEST(Reset, ParametersByIndexAreTheStructsFields) {
+  // parameter_name/unit, set_parameter and get_parameter reach the same fields as the structs, in
+  // describe's order; a seed takes whole numbers of 32 bits only.
+  ASSERT_EQ(refueling::parameter_count, 8);
+  EXPECT_EQ(std::string(refueling::parameter_name(0)), "TankerVortices.mass");
+  EXPECT_EQ(std::string(refueling::parameter_unit(0)), "kg");
+  EXPECT_EQ(std::string(refueling::parameter_name(4)), "Turbulence.sigma.z");
+  EXPECT_EQ(std::string(refueling::parameter_name(7)), "ReceiverAero.density");
+  EXPECT_TRUE(refueling::parameter_name(8) == 0);
+  EXPECT_TRUE(refueling::parameter_name(-1) == 0);
+  EXPECT_TRUE(refueling::parameter_unit(8) == 0);
+  refueling::Parameters p;
+  ASSERT_TRUE(refueling::set_parameter(p, 0, 150000.0));
+  ASSERT_TRUE(refueling::set_parameter(p, 4, 0.25));
+  ASSERT_TRUE(refueling::set_parameter(p, 1, 4294967295.0));
+  EXPECT_EQ(p.TankerVortices.mass, 150000.0);
+  EXPECT_EQ(p.Turbulence.sigma.z, 0.25);
+  EXPECT_EQ(p.Turbulence.seed, 4294967295ul);
+  EXPECT_EQ(refueling::get_parameter(p, 4), 0.25);
+  EXPECT_EQ(refueling::get_parameter(p, 1), 4294967295.0);
+  EXPECT_FALSE(refueling::set_parameter(p, 1, 7.5));
+  EXPECT_FALSE(refueling::set_parameter(p, 1, -1.0));
+  EXPECT_FALSE(refueling::set_parameter(p, 1, 4294967296.0));
+  EXPECT_FALSE(refueling::set_parameter(p, 1, std::nan("")));
+  EXPECT_FALSE(refueling::set_parameter(p, 8, 1.0));
+  EXPECT_EQ(p.Turbulence.seed, 4294967295ul);
+  EXPECT_EQ(refueling::get_parameter(p, 8), 0.0);
+  const refueling::Parameters defaults;
+  for (int i = 0; i < refueling::parameter_count; ++i) {
+    refueling::Parameters q;
+    ASSERT_TRUE(refueling::set_parameter(q, i, refueling::get_parameter(defaults, i) + 1.0)) << i;
+    EXPECT_EQ(refueling::get_parameter(q, i), refueling::get_parameter(defaults, i) + 1.0) << i;
+  }
+}
+
 TEST(Reset, AnInvalidParameterIsRefusedAndTheWorldKept) {
   refueling::World world, untouched;
   run(world, 0x5eed0024ULL, 10);
