@@ -4,12 +4,16 @@
 // states and the drogue's, its queries the probe's error and rate relative to the drogue, the winds
 // at the probe and at the drogue, and the loads of the receiver's lifting line.
 //
-// Usage: refueling_sim [--scenario FILE] [--output DIR] [--KEY VALUE ...]; --help lists the keys.
+// Usage: refueling_sim [--scenario FILE] [--output DIR] [--KEY VALUE ...] [--summary-only]
+// [--batch FILE] [--serve]; --help lists the keys (the world's run-time parameters among them, by their names
+// in refueling.world: Turbulence.seed, TankerVortices.mass, ...).
 // Writes DIR/history.csv (one row per step), DIR/circulation.csv (the wing's and the tail's spanwise
 // circulation and angle of attack at the start, at the peak delta rolling moment and at contact or the closest
 // approach), DIR/summary.txt (key = value) and DIR/scenario.txt (the parameters used). Exit status
 // 0 after a run (contact or not: see contact_reached), 1 if the world rejects an input or a file
-// cannot be written, 2 on a bad command line or scenario file.
+// cannot be written, 2 on a bad command line, scenario or batch file. --summary-only writes summary.txt's
+// lines to stdout and no file; --batch flies one approach per line of FILE in one world (reset for each),
+// every summary on stdout; --serve reads such lines from stdin and answers each (a campaign's worker).
 //
 // Models and parameters: examples/README-simulation.md.
 #include "refueling.hpp"
@@ -28,7 +32,10 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
+#include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -82,7 +89,7 @@ public:
         add(v.y());
         add(v.z());
     }
-    // Writes the row; returns the number of values that are not finite.
+    // Writes the row to out (none if 0); returns the number of values that are not finite.
     long write(std::FILE* out) const
     {
         if (size_ != history_column_count) {
@@ -95,9 +102,13 @@ public:
             if (!worldc::is_finite(values_[i])) {
                 ++bad;
             }
-            std::fprintf(out, i == 0 ? "%.10g" : ",%.10g", values_[i]);
+            if (out != 0) {
+                std::fprintf(out, i == 0 ? "%.10g" : ",%.10g", values_[i]);
+            }
         }
-        std::fputc('\n', out);
+        if (out != 0) {
+            std::fputc('\n', out);
+        }
         return bad;
     }
 
@@ -219,38 +230,27 @@ void write_vector(std::FILE* out, const char* key, const Vec3& v)
     std::fprintf(out, "%s_x = %.10g\n%s_y = %.10g\n%s_z = %.10g\n", key, v.x(), key, v.y(), key, v.z());
 }
 
-int fail_status(long step, const worldc::Status& status)
+int fail_status(std::FILE* errors, long step, const worldc::Status& status)
 {
-    std::fprintf(stderr, "refueling_sim: step %ld: the world rejected an input: %s field %s %s\n", step,
+    std::fprintf(errors, "refueling_sim: step %ld: the world rejected an input: %s field %s %s\n", step,
                  status.element(), status.field(), status.what());
     return 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+// One approach with the parameters p, in world (reset to p.world first): writes history.csv's rows to
+// history and circulation.csv to circulation (none if 0), summary.txt's lines to summary, an error's
+// line to errors. Returns 0 after a run, 1 if the world rejects an input, 2 if it refuses p.world.
+int fly(const sim::Parameters& p, refueling::World& world, std::FILE* history, std::FILE* circulation,
+        std::FILE* summary, std::FILE* errors)
 {
-    sim::Parameters p;
-    sim::set_defaults(p);
-    std::string error;
-    const int parsed = sim::parse_command_line(argc, argv, p, error);
-    if (parsed == 1) {
-        return 0;
-    }
-    if (parsed == 2) {
-        std::fprintf(stderr, "refueling_sim: error: %s\n", error.c_str());
+    worldc::Status status;
+    world.reset(p.world, status);
+    if (!status.is_ok()) {
+        std::fprintf(errors, "refueling_sim: error: the world refuses its parameter %s.%s: %s%s%s\n",
+                     status.element(), status.field(), status.what(), status.domain()[0] != '\0' ? " " : "",
+                     status.domain());
         return 2;
     }
-    if (!make_directories(p.output)) {
-        std::fprintf(stderr, "refueling_sim: cannot create the output directory %s\n", p.output.c_str());
-        return 1;
-    }
-    std::FILE* history = open_output(p.output, "history.csv");
-    if (history == 0) {
-        return 1;
-    }
-    static char history_buffer[1 << 16];  // static: it must outlive the stream; no allocation on the first write
-    std::setvbuf(history, history_buffer, _IOFBF, sizeof(history_buffer));
     // The wing and the tail at the start, at the peak delta rolling moment, at contact or closest.
     sim::LiftingLineSnapshot start_wing, peak_roll_wing, closest_wing;
 
@@ -272,9 +272,7 @@ int main(int argc, char** argv)
                                        p.capture_rate, p.abort_radius, p.navigation_gain, p.minimum_time_to_go};
     sim::Receiver receiver(receiver_model, guidance);
 
-    refueling::World world;
     refueling::Inputs inputs;
-    worldc::Status status;
     sim::ReceiverKinematics kinematics;
     inputs.TankerVortices.airspeed = p.tanker_speed;
     inputs.Turbulence.airspeed = p.tanker_speed;
@@ -296,7 +294,7 @@ int main(int argc, char** argv)
         set_receiver_inputs(kinematics, inputs);
         const refueling::View& view = world.synchronize(inputs, status);
         if (!status.is_ok()) {
-            return fail_status(0, status);
+            return fail_status(errors, 0, status);
         }
         receiver.move(start_error - view.probe_in_drogue().position().xyz());
         drogue.start(drogue_model.equilibrium(air_at_drogue(view.wind_at_drogue().xyz(), flight.state()),
@@ -309,10 +307,12 @@ int main(int argc, char** argv)
     const Vec3 drogue_start = drogue.position();
 
     // ---- The run.
-    for (std::size_t i = 0; i < history_column_count; ++i) {
+    for (std::size_t i = 0; history != 0 && i < history_column_count; ++i) {
         std::fprintf(history, i == 0 ? "%s" : ",%s", history_columns[i]);
     }
-    std::fputc('\n', history);
+    if (history != 0) {
+        std::fputc('\n', history);
+    }
     if (p.progress != 0.0) {
         std::printf("refueling_sim: probe tip from (%.1f, %.1f, %.1f) m of the drogue, dt = %g s, output %s/\n",
                     p.start_x, p.start_y, p.start_z, dt, p.output.c_str());
@@ -337,7 +337,7 @@ int main(int argc, char** argv)
         inputs.Turbulence.time_step = n == 0 ? 0.0 : dt;
         const refueling::View& view = world.synchronize(inputs, status);
         if (!status.is_ok()) {
-            return fail_status(n, status);
+            return fail_status(errors, n, status);
         }
 
         // ---- What the world says.
@@ -459,25 +459,13 @@ int main(int argc, char** argv)
     }
     const double cpu_time = static_cast<double>(std::clock() - clock_start) / CLOCKS_PER_SEC;
     const double final_time = (stats.steps - 1) * dt;
-    if (std::fclose(history) != 0) {
-        std::fprintf(stderr, "refueling_sim: cannot write %s/history.csv\n", p.output.c_str());
-        return 1;
-    }
 
-    // ---- circulation.csv, summary.txt, scenario.txt.
-    std::FILE* circulation = open_output(p.output, "circulation.csv");
-    if (circulation == 0) {
-        return 1;
-    }
-    std::fprintf(circulation, "snapshot,time,surface,strip,station_x,station_y,station_z,circulation,alpha_deg\n");
-    write_snapshot(circulation, "start", start_wing);
-    write_snapshot(circulation, "peak_rolling_moment", peak_roll_wing);
-    write_snapshot(circulation, stats.contact_reached ? "contact" : "closest_approach", closest_wing);
-    std::fclose(circulation);
-
-    std::FILE* summary = open_output(p.output, "summary.txt");
-    if (summary == 0) {
-        return 1;
+    // ---- circulation.csv, summary.txt.
+    if (circulation != 0) {
+        std::fprintf(circulation, "snapshot,time,surface,strip,station_x,station_y,station_z,circulation,alpha_deg\n");
+        write_snapshot(circulation, "start", start_wing);
+        write_snapshot(circulation, "peak_rolling_moment", peak_roll_wing);
+        write_snapshot(circulation, stats.contact_reached ? "contact" : "closest_approach", closest_wing);
     }
     std::FILE* out = summary;
     std::fprintf(out, "# refueling_sim: the default scenario unless scenario.txt says otherwise. SI units.\n");
@@ -505,6 +493,10 @@ int main(int argc, char** argv)
     std::fprintf(out, "final_time = %.10g\n", final_time);
     std::fprintf(out, "final_distance = %.10g\n", final_distance);
     std::fprintf(out, "min_distance = %.10g\nmin_distance_time = %.10g\n", stats.min_distance, stats.min_distance_time);
+    // The miss distance: at contact, the probe tip's distance from the drogue's axis; without, the
+    // closest approach.
+    std::fprintf(out, "miss_distance = %.10g\n", stats.contact_reached ?
+                 worldc::hypot2(stats.contact_rel.y(), stats.contact_rel.z()) : stats.min_distance);
     std::fprintf(out, "steps = %ld\ndt = %.10g\nnan_count = %ld\n", stats.steps, dt, stats.nan_count);
     std::fprintf(out, "max_delta_force = %.10g\nmax_delta_force_time = %.10g\n", stats.max_delta_force, stats.max_delta_force_time);
     std::fprintf(out, "max_delta_moment = %.10g\nmax_delta_moment_time = %.10g\n", stats.max_delta_moment, stats.max_delta_moment_time);
@@ -524,15 +516,6 @@ int main(int argc, char** argv)
     std::fprintf(out, "wing_strips = %lu\ntail_strips = %lu\n", static_cast<unsigned long>(start_wing.wing.count),
                  static_cast<unsigned long>(start_wing.tail.count));
     std::fprintf(out, "cpu_time = %.4g\n", cpu_time);
-    std::fclose(summary);
-
-    std::FILE* scenario = open_output(p.output, "scenario.txt");
-    if (scenario == 0) {
-        return 1;
-    }
-    std::fprintf(scenario, "# The parameters of this run (refueling_sim --scenario accepts this file).\n");
-    sim::write_scenario(scenario, p);
-    std::fclose(scenario);
 
     if (p.progress != 0.0) {
         if (stats.contact_reached) {
@@ -546,4 +529,114 @@ int main(int argc, char** argv)
         }
     }
     return 0;
+}
+
+// --batch FILE: every line (KEY=VALUE words on top of base) is checked first, then flown in turn in
+// one world, each summary on stdout after "# approach N: LINE". Returns the first failing status.
+int fly_batch(const sim::Parameters& base, refueling::World& world)
+{
+    std::ifstream in(base.batch.c_str());
+    if (!in) {
+        std::fprintf(stderr, "refueling_sim: error: %s: cannot be read\n", base.batch.c_str());
+        return 2;
+    }
+    std::vector<std::string> lines;
+    std::string line, error;
+    for (int number = 1; std::getline(in, line); ++number) {
+        sim::Parameters p = base;
+        if (!sim::apply_line(line, p, error)) {
+            std::fprintf(stderr, "refueling_sim: error: %s:%d: %s\n", base.batch.c_str(), number, error.c_str());
+            return 2;
+        }
+        if (line.substr(0, line.find('#')).find_first_not_of(" \t\r") != std::string::npos) {
+            lines.push_back(line);
+        }
+    }
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        sim::Parameters p = base;
+        sim::apply_line(lines[k], p, error);
+        p.progress = 0.0;
+        std::printf("# approach %lu: %s\n", static_cast<unsigned long>(k + 1), lines[k].c_str());
+        const int result = fly(p, world, 0, 0, stdout, stderr);
+        if (result != 0) {
+            return result;
+        }
+    }
+    return std::fflush(stdout) == 0 ? 0 : 1;
+}
+
+// --serve: reads approaches from stdin, one line each (KEY=VALUE words on top of base), until its
+// end; after each writes its summary, or its error's line "refueling_sim: ...", then "# end" and
+// flushes. A campaign's worker keeps one such process: an approach costs no start-up.
+int serve(const sim::Parameters& base, refueling::World& world)
+{
+    std::string line, error;
+    while (std::getline(std::cin, line)) {
+        sim::Parameters p = base;
+        if (!sim::apply_line(line, p, error)) {
+            std::printf("refueling_sim: error: %s\n", error.c_str());
+        } else {
+            p.progress = 0.0;
+            fly(p, world, 0, 0, stdout, stdout);
+        }
+        std::printf("# end\n");
+        if (std::fflush(stdout) != 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    sim::Parameters p;
+    sim::set_defaults(p);
+    std::string error;
+    const int parsed = sim::parse_command_line(argc, argv, p, error);
+    if (parsed == 1) {
+        return 0;
+    }
+    if (parsed == 2) {
+        std::fprintf(stderr, "refueling_sim: error: %s\n", error.c_str());
+        return 2;
+    }
+    refueling::World world;
+    if (!p.batch.empty()) {
+        return fly_batch(p, world);
+    }
+    if (p.serve) {
+        return serve(p, world);
+    }
+    if (p.summary_only) {
+        p.progress = 0.0;
+        const int result = fly(p, world, 0, 0, stdout, stderr);
+        return result != 0 ? result : (std::fflush(stdout) == 0 ? 0 : 1);
+    }
+    if (!make_directories(p.output)) {
+        std::fprintf(stderr, "refueling_sim: cannot create the output directory %s\n", p.output.c_str());
+        return 1;
+    }
+    std::FILE* history = open_output(p.output, "history.csv");
+    std::FILE* circulation = open_output(p.output, "circulation.csv");
+    std::FILE* summary = open_output(p.output, "summary.txt");
+    std::FILE* scenario = open_output(p.output, "scenario.txt");
+    int result = history != 0 && circulation != 0 && summary != 0 && scenario != 0 ? 0 : 1;
+    if (result == 0) {
+        static char history_buffer[1 << 16];  // static: it must outlive the stream; no allocation on the first write
+        std::setvbuf(history, history_buffer, _IOFBF, sizeof(history_buffer));
+        std::fprintf(scenario, "# The parameters of this run (refueling_sim --scenario accepts this file).\n");
+        sim::write_scenario(scenario, p);
+        result = fly(p, world, history, circulation, summary, stderr);
+    }
+    const char* const names[] = {"history.csv", "circulation.csv", "summary.txt", "scenario.txt"};
+    std::FILE* const files[] = {history, circulation, summary, scenario};
+    for (int i = 0; i < 4; ++i) {
+        if (files[i] != 0 && std::fclose(files[i]) != 0 && result == 0) {
+            std::fprintf(stderr, "refueling_sim: cannot write %s/%s\n", p.output.c_str(), names[i]);
+            result = 1;
+        }
+    }
+    return result;
 }

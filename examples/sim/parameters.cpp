@@ -81,6 +81,17 @@ const std::size_t table_size = sizeof(table) / sizeof(table[0]);
 
 const char* const default_output = "build/refueling-sim";
 
+// The index of the world's run-time parameter of this name, -1 if none.
+int find_world(const std::string& key)
+{
+    for (int i = 0; i < refueling::parameter_count; ++i) {
+        if (key == refueling::parameter_name(i)) {
+            return i;
+        }
+    }
+    return -1;
+}
+
 const Entry* find(const std::string& key)
 {
     for (std::size_t i = 0; i < table_size; ++i) {
@@ -142,7 +153,11 @@ void set_defaults(Parameters& parameters)
     for (std::size_t i = 0; i < table_size; ++i) {
         parameters.*(table[i].member) = table[i].value;
     }
+    parameters.world = refueling::Parameters();
     parameters.output = default_output;
+    parameters.summary_only = false;
+    parameters.batch.clear();
+    parameters.serve = false;
 }
 
 bool set_parameter(const std::string& key, const std::string& value, Parameters& parameters,
@@ -158,7 +173,8 @@ bool set_parameter(const std::string& key, const std::string& value, Parameters&
         return true;
     }
     const Entry* entry = find(key);
-    if (entry == 0) {
+    const int world_index = find_world(key);
+    if (entry == 0 && world_index < 0) {
         error = "unknown parameter '" + key + "' (--help lists them)";
         return false;
     }
@@ -166,6 +182,13 @@ bool set_parameter(const std::string& key, const std::string& value, Parameters&
     if (!parse_number(value, v)) {
         error = key + ": '" + trim(value) + "' is not a finite number";
         return false;
+    }
+    if (entry == 0) {
+        if (!refueling::set_parameter(parameters.world, world_index, v)) {
+            error = key + ": '" + trim(value) + "' is not a whole number from 0 to 4294967295 (a seed)";
+            return false;
+        }
+        return true;
     }
     const bool low_ok = entry->low_open ? v > entry->low : v >= entry->low;
     if (!low_ok || v > entry->high) {
@@ -234,17 +257,50 @@ void write_scenario(std::FILE* out, const Parameters& parameters)
         const std::string text = table[i].key + std::string(" = ") + format_double(parameters.*(table[i].member));
         std::fprintf(out, "%-36s  # [%s] %s\n", text.c_str(), table[i].unit, table[i].meaning);
     }
+    for (int i = 0; i < refueling::parameter_count; ++i) {
+        const std::string text = refueling::parameter_name(i) + std::string(" = ") +
+                                 format_double(refueling::get_parameter(parameters.world, i));
+        std::fprintf(out, "%-36s  # [%s] run-time parameter of refueling.world (worldc describe)\n", text.c_str(),
+                     refueling::parameter_unit(i));
+    }
+}
+
+bool apply_line(const std::string& line, Parameters& parameters, std::string& error)
+{
+    std::string text = line.substr(0, line.find('#'));
+    const char* blanks = " \t\r\n";
+    std::string::size_type start = text.find_first_not_of(blanks);
+    while (start != std::string::npos) {
+        std::string::size_type end = text.find_first_of(blanks, start);
+        const std::string word = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        const std::string::size_type equals = word.find('=');
+        if (equals == std::string::npos || equals == 0) {
+            error = "expected KEY=VALUE, got '" + word + "'";
+            return false;
+        }
+        if (!set_parameter(word.substr(0, equals), word.substr(equals + 1), parameters, error)) {
+            return false;
+        }
+        start = end == std::string::npos ? end : text.find_first_not_of(blanks, end);
+    }
+    return check_parameters(parameters, error);
 }
 
 namespace {
 
 void print_help(const char* program)
 {
-    std::printf("usage: %s [--scenario FILE] [--output DIR] [--KEY VALUE ...] [--print-scenario] [--help]\n\n"
+    std::printf("usage: %s [--scenario FILE] [--output DIR] [--KEY VALUE ...] [--print-scenario] [--help]\n"
+                "       [--summary-only] [--batch FILE] [--serve]\n\n"
                 "Flies the receiver's probe onto the tanker's drogue in the refueling world and writes\n"
                 "history.csv, circulation.csv, summary.txt and scenario.txt to DIR (default %s).\n"
                 "The scenario file (key = value lines, '#' comments) is applied first, then the\n"
-                "--KEY VALUE options in their order. Keys, defaults, units:\n\n",
+                "--KEY VALUE options in their order. --summary-only writes summary.txt's lines to\n"
+                "stdout and no file. --batch FILE flies one approach per line of FILE (KEY=VALUE words\n"
+                "on top of the scenario and options) in one process, and writes each approach's\n"
+                "summary to stdout after a line '# approach N: LINE'. --serve reads such lines from\n"
+                "stdin and answers each with its summary (or its error's line) and '# end'.\n"
+                "Keys, defaults, units:\n\n",
                 program, default_output);
     Parameters defaults;
     set_defaults(defaults);
@@ -280,6 +336,22 @@ int parse_command_line(int argc, char** argv, Parameters& parameters, std::strin
         }
         if (arg == "--print-scenario") {
             print = true;
+            continue;
+        }
+        if (arg == "--summary-only") {
+            parameters.summary_only = true;
+            continue;
+        }
+        if (arg == "--serve") {
+            parameters.serve = true;
+            continue;
+        }
+        if (arg == "--batch") {
+            if (i + 1 >= argc) {
+                error = "--batch needs a file name";
+                return 2;
+            }
+            parameters.batch = argv[++i];
             continue;
         }
         if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) {

@@ -5,6 +5,8 @@
 #ifndef REFUELING_SIM_PARAMETERS_HPP
 #define REFUELING_SIM_PARAMETERS_HPP
 
+#include "refueling.hpp"
+
 #include <cstdio>
 #include <string>
 
@@ -66,7 +68,14 @@ struct Parameters {
     double navigation_gain;         // N of the zero-effort-miss law while closing [-]
     double minimum_time_to_go;      // its smallest time to go [s]
 
+    // The world's run-time parameters (refueling.world: `worldc describe` lists them), keyed by
+    // their names there (Turbulence.seed, TankerVortices.mass, ...); World::reset checks their domains.
+    refueling::Parameters world;
+
     std::string output;             // output directory
+    bool summary_only;              // --summary-only: summary.txt's lines on stdout, no files
+    std::string batch;              // --batch FILE: one approach per line of FILE, in one process
+    bool serve;                     // --serve: one approach per line of stdin, each answered on stdout
 };
 
 // The embedded defaults (the values of examples/refueling.scenario).
@@ -86,8 +95,11 @@ bool check_parameters(const Parameters& parameters, std::string& error);
 // Every parameter as a scenario file: "key = value  # [unit] meaning" lines.
 void write_scenario(std::FILE* out, const Parameters& parameters);
 
+// Applies one line of a batch file: KEY=VALUE words separated by blanks ('#' starts a comment).
+bool apply_line(const std::string& line, Parameters& parameters, std::string& error);
+
 // The command line: --scenario FILE (applied first), --output DIR, --KEY VALUE (in order), --help,
-// --print-scenario. Returns 0 to run, 1 when help or the scenario was printed (exit 0), 2 on an
+// --print-scenario, --summary-only, --batch FILE, --serve. Returns 0 to run, 1 when help or the scenario was printed (exit 0), 2 on an
 // error (message in error).
 int parse_command_line(int argc, char** argv, Parameters& parameters, std::string& error);
 

@@ -215,6 +215,8 @@ def check_contact_acceptance(s: dict[str, float]) -> None:
     accepted = 0.0 < s["contact_closure_x"] <= s["contact_max_closure"] and lateral <= s["contact_max_lateral_rate"]
     check(s["contact_accepted"] == (1 if accepted and s["contact_reached"] == 1 else 0),
           f"contact_accepted = {s['contact_accepted']} for closure {s['contact_closure_x']:.2f} m/s along, {lateral:.2f} across")
+    miss = math.hypot(s["contact_rel_y"], s["contact_rel_z"]) if s["contact_reached"] == 1 else s["min_distance"]
+    check(abs(s["miss_distance"] - miss) < 1e-9, "miss_distance: at contact the probe's distance from the drogue's axis")
 
 
 # The lifting surfaces of refueling.world: (sections (|y| [m], chord [m]) from the root out, lift slope
@@ -350,6 +352,54 @@ def check_command_line(sim: str, scenario: str) -> None:
         check(done.stdout == "", "progress 0: nothing on stdout")
         summary = read_key_values((out / "summary.txt").read_text()) if done.returncode == 0 else {}
         check(summary.get("steps") == "51" and summary.get("contact_reached") == "0", "0.5 s at 0.01 s: 51 steps, no contact")
+        check_world_parameters(sim, tmp_path)
+
+
+def check_world_parameters(sim: str, tmp_path: Path) -> None:
+    """The world's run-time parameters as keys; --summary-only, --batch and --serve give, approach by
+    approach, the summary that a run of its own writes (World::reset between approaches)."""
+    for args, says in ((["--Turbulence.seed", "1.5"], "not a whole number"),
+                       (["--TankerVortices.mass", "-5"], "refuses its parameter TankerVortices.mass: is outside its domain [0,"),
+                       (["--Turbulence.sigma.q", "1"], "unknown parameter 'Turbulence.sigma.q'")):
+        done = run(sim, "--summary-only", *args)
+        check(done.returncode == 2 and says in done.stderr and done.stdout == "",
+              f"{args}: exit 2 with '{says}' ({done.returncode}: {done.stderr.strip()})")
+    short = ["--duration", "1.5", "--contact_tolerance", "0.001"]
+    approaches = ["Turbulence.seed=8", "", "TankerVortices.mass=60000 start_y=-1", "Turbulence.seed=8"]
+
+    def alone(line: str) -> dict[str, str]:
+        options = [a for word in line.split() for a in ("--" + word.split("=")[0], word.split("=")[1])]
+        done = run(sim, "--summary-only", *short, *options)
+        check(done.returncode == 0, f"--summary-only {line}: exit {done.returncode} {done.stderr.strip()}")
+        return read_key_values(done.stdout)
+
+    singles = [alone(line) for line in approaches]
+    for values in singles:
+        values.pop("cpu_time", None)
+    check(singles[0] != singles[1] and singles[0] == singles[3], "another seed, another approach; the same seed, the same")
+    check(singles[2]["max_delta_force"] != singles[1]["max_delta_force"], "half the tanker's mass changes the loads")
+    out = tmp_path / "summary"
+    run(sim, *short, "--output", str(out), "--progress", "0")
+    written = read_key_values((out / "summary.txt").read_text())
+    written.pop("cpu_time", None)
+    check(written == singles[1], "--summary-only prints what summary.txt holds")
+    batch = tmp_path / "approaches.txt"
+    batch.write_text("".join(line + "\n" for line in approaches))
+    done = run(sim, *short, "--batch", str(batch))
+    blocks = done.stdout.split("# approach ")[1:]
+    batched = [read_key_values(b.split("\n", 1)[1]) for b in blocks]
+    for values in batched:
+        values.pop("cpu_time", None)
+    check(done.returncode == 0 and batched == [v for v, line in zip(singles, approaches) if line.strip()],
+          f"--batch: each approach's summary, as alone ({done.returncode}, {len(batched)} blocks)")
+    served = subprocess.run([sim, "--serve", *short], input="".join(line + "\n" for line in approaches) + "bogus=1\n",
+                            capture_output=True, text=True, timeout=60)
+    answers = served.stdout.split("# end\n")
+    replies = [read_key_values(a) for a in answers[:4]]
+    for values in replies:
+        values.pop("cpu_time", None)
+    check(served.returncode == 0 and replies == singles and "unknown parameter 'bogus'" in answers[4] and answers[5] == "",
+          f"--serve: each line's summary, as alone, then '# end' ({served.returncode}, {len(answers)} parts)")
 
 
 def check_heap(sim: str, preload: str) -> None:
