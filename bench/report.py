@@ -481,6 +481,11 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
         "no pointer and allocates nothing, at construction either.")
     add("")
 
+    # -- the sections that other scripts measure and write (bench/reset_memory.sh, bench/campaign.py)
+    for section in sorted((results / "sections").glob("*.md")):
+        md.extend(section.read_text(encoding="utf-8").rstrip("\n").split("\n"))
+        add("")
+
     # -- where the time goes
     top = callgrind_top(results / "callgrind.generated.txt")
     add("### Where the time goes")

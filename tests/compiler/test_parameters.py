@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import csv
 import math
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -104,3 +105,31 @@ def test_a_bad_setting_is_named_and_writes_nothing(tmp_path, cache):
         done = run_worldc("run", str(REFUELING), "--inputs", str(inputs), "-o", str(out), *settings, env=cache)
         assert done.returncode == 1 and message in done.stderr, (settings, done.stderr)
         assert "Traceback" not in done.stderr and not out.exists(), settings
+
+
+@pytest.mark.compiles
+def test_ten_thousand_resets_leak_nothing_under_valgrind(tmp_path):
+    """bench/reset_memory.cpp on the committed refueling world: 10,000 resets with other seeds and
+    masses and every seventh set refused. Natively the resident memory after 100 resets is what it is
+    after 10,000; under valgrind's memcheck, every leak kind and any invalid access is an error."""
+    from compiler.cli import runner
+
+    archive = runner.runtime_archive()
+    program = tmp_path / "reset_memory"
+    world = ROOT / "generated" / "refueling"
+    subprocess.run(runner._world_command(world, archive) + [str(ROOT / "bench" / "reset_memory.cpp"),
+                                                            str(world / "refueling.cpp"), str(archive), "-o",
+                                                            str(program)], check=True)
+
+    def counts(line: str) -> dict[str, int]:
+        words = line.split()
+        return {words[i]: int(words[i + 1]) for i in range(0, len(words) - 1, 2)}
+
+    native = counts(subprocess.run([str(program), "10000"], capture_output=True, text=True, check=True).stdout)
+    assert native["resets"] == 10000 and native["refused"] == 1429
+    assert native["resident_kib_after_all"] == native["resident_kib_after_100"], native
+    checked = subprocess.run(["valgrind", "--quiet", "--leak-check=full", "--show-leak-kinds=all",
+                              "--errors-for-leak-kinds=all", "--error-exitcode=1", str(program), "10000"],
+                             capture_output=True, text=True, timeout=300)
+    assert checked.returncode == 0, checked.stderr[-2000:]
+    assert counts(checked.stdout)["resets"] == 10000
