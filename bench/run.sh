@@ -12,7 +12,9 @@
 # 4. counts the instructions of 10,000 steps of each implementation with callgrind;
 # 5. runs bench/scale.py (synthetic worlds of 10 to 10,000 frames) into build/bench/scale/, and
 #    bench/against.py (worldc build of 10,000 frames against c142a5f's worldc);
-# 6. bench/report.py writes docs/performance.md and the plots.
+# 6. bench/reset_memory.sh (10,000 resets, natively and under valgrind) and bench/campaign.py (the
+#    refueling simulation's real-time factor, the campaigns' throughput on 1 and 2 workers);
+# 7. bench/report.py writes docs/performance.md and the plots.
 set -eu
 cd "$(dirname "$0")/.."
 timeout=300  # CPU seconds after which g++ -O2 of one synthetic world is killed (the target is 120 at 10,000 frames)
@@ -73,6 +75,15 @@ else
   echo "  skipped: this clone has no commit c142a5f"
   rm -f "$results/against.json"
 fi
+
+echo "== resets over many runs (valgrind)"
+bench/reset_memory.sh >/dev/null
+
+echo "== the refueling simulation and its campaigns (Dask)"
+.ci/setup-debian --campaign >/dev/null
+cmake -S . -B build/demo -DCMAKE_BUILD_TYPE=Release -DWORLDC_BUILD_TESTS=OFF >/dev/null
+cmake --build build/demo -j "$jobs" --target refueling_sim >/dev/null
+/usr/bin/python3 bench/campaign.py --simulator build/demo/examples/refueling_sim
 
 end=$(date +%s)
 /usr/bin/python3 - "$results/machine.json" "$load_before" "$start" "$end" <<'EOF'
