@@ -104,7 +104,7 @@ const worldc::aero::Section kWing[] = {
 void BM_lifting_line(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const worldc::aero::Influence influence = state.range(1) ? worldc::aero::aligned_wake : worldc::aero::fixed_wake;
-  const worldc::aero::SurfaceSpec wing = {kWing, 3, n, worldc::aero::cosine, 5.7, -2 * kDeg};
+  const worldc::aero::SurfaceSpec wing = {kWing, 3, n, worldc::aero::cosine, 5.7, -2 * kDeg, 0.0};
   worldc::aero::LiftingLine line(&wing, 1, influence);
   // Two wind distributions, alternated: a vortex core passing over the left half span (A axes, z down).
   std::vector<worldc::Vec3> wind[2];

@@ -220,11 +220,12 @@ def _data(spell: Speller, plan) -> tuple[tuple[str, ...], ...]:
                 lines.append(f"    {{{{{point}}}, {cpp.double(section.chord)}, {cpp.double(section.twist)}}},")
             lines.append("};")
         line = spell.type(ir.T("LiftingLine"))
-        lines += [f"// aero '{a.name}': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift angle [rad]",
+        lines += [f"// aero '{a.name}': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift angle [rad], "
+                  "incidence [rad]",
                   f"{line} {a.factory}()", "{", f"    const {spell.type(ir.T('SurfaceSpec'))} surfaces[] = {{"]
         for s in a.surfaces:
             values = spell.list((ir.Local(s.data_name), ir.Integer(len(s.sections)), ir.Integer(s.stations), ir.Word("aero", s.spacing),
-                                 ir.Number(s.lift_slope), ir.Number(s.zero_lift_angle)))
+                                 ir.Number(s.lift_slope), ir.Number(s.zero_lift_angle), ir.Number(s.incidence)))
             lines.append(f"        {{{values}}},  // surface '{s.name}'")
         lines += ["    };", f"    return {line}(surfaces, {len(a.surfaces)}, {spell.expr(ir.Word('aero', a.wake))});", "}"]
         blocks.append(tuple(lines))

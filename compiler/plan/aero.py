@@ -26,6 +26,7 @@ class SurfacePlan:
     spacing: str  # cosine | uniform
     lift_slope: float  # [1/rad]
     zero_lift_angle: float  # [rad]
+    incidence: float  # [rad]
 
     @property
     def data_name(self) -> str:
@@ -50,7 +51,8 @@ def bind(element: model.Aero, surfaces: tuple[model.Surface, ...], member: str, 
     for surface in surfaces:
         summary = f"{surface.stations} strips, {surface.spacing} spacing, {len(surface.sections)} sections"
         plans.append(SurfacePlan(surface.name, element.name, SurfaceTag(surface.name), offset, surface.stations, summary,
-                                 surface.sections, surface.spacing, surface.lift_slope, surface.zero_lift_angle))
+                                 surface.sections, surface.spacing, surface.lift_slope, surface.zero_lift_angle,
+                                 surface.incidence))
         offset += surface.stations
     # The surfaces' array points at the sections, so it is built in the factory: as namespace-scope data
     # it would be a writable (relocated) object, and the generated code keeps no writable static data.

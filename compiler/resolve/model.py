@@ -193,6 +193,7 @@ class Surface:
     index: int
     geometry: str | None = None  # the sections file as written, if the sections come from one
     shape_input: bool = False  # 'shape input': the sections are per-step inputs (the declared ones by default)
+    incidence: float = 0.0  # [rad], the setting angle of the whole surface, added to every section's twist
 
 
 @dataclass(frozen=True)

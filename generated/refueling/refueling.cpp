@@ -19,13 +19,14 @@ const worldc::aero::Section sections_ReceiverTail[] = {
     {{-7.0, 2.4, -0.6}, 1.0, 0.0},
 };
 // aero 'ReceiverAero': built once, when the View is; strips, spacing, lift slope [1/rad], zero-lift
-// angle [rad]
+// angle [rad], incidence [rad]
 worldc::aero::LiftingLine make_aero_ReceiverAero()
 {
     const worldc::aero::SurfaceSpec surfaces[] = {
         // surface 'ReceiverWing'
-        {sections_ReceiverWing, 3, 40, worldc::aero::cosine, 5.7, -0.03490658503988659},
-        {sections_ReceiverTail, 3, 20, worldc::aero::cosine, 5.0, 0.0},  // surface 'ReceiverTail'
+        {sections_ReceiverWing, 3, 40, worldc::aero::cosine, 5.7, -0.03490658503988659, 0.0},
+        // surface 'ReceiverTail'
+        {sections_ReceiverTail, 3, 20, worldc::aero::cosine, 5.0, 0.0, 0.0},
     };
     return worldc::aero::LiftingLine(surfaces, 2, worldc::aero::fixed_wake);
 }

@@ -81,7 +81,8 @@ LiftingLine::LiftingLine(const SurfaceSpec* surfaces, std::size_t surface_count,
   Strip blank;
   blank.node_a = blank.node_b = blank.control_point = blank.span = blank.aft = blank.normal =
       Vec3::Zero();
-  blank.chord = blank.twist = blank.lift_slope = blank.zero_lift_angle = blank.area = 0.0;
+  blank.chord = blank.twist = blank.section_twist = blank.lift_slope = blank.zero_lift_angle =
+      blank.area = 0.0;
   strips_.assign(n, blank);
   std::size_t offset = 0;
   for (std::size_t k = 0; k < surface_count; ++k) {
@@ -116,6 +117,20 @@ void LiftingLine::build_influence() {
       influence_matrix_(r, c) = w.x();
       influence_matrix_(r + 1, c) = w.y();
       influence_matrix_(r + 2, c) = w.z();
+    }
+  }
+  build_system();
+}
+
+void LiftingLine::build_system() {
+  const std::size_t n = strips_.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Eigen::Index c = static_cast<Eigen::Index>(j);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Strip& at = strips_[i];
+      const Eigen::Index r = static_cast<Eigen::Index>(3 * i);
+      const Vec3 w(influence_matrix_(r, c), influence_matrix_(r + 1, c),
+                   influence_matrix_(r + 2, c));
       const double k = 0.5 * at.chord * at.lift_slope;
       system_(static_cast<Eigen::Index>(i), c) = (i == j ? 1.0 : 0.0) - k * at.normal.dot(w);
     }
@@ -139,6 +154,23 @@ void LiftingLine::reshape(std::size_t k, const Section* sections) {
   area_ = 0.0;
   for (std::size_t i = 0; i < strips_.size(); ++i) area_ += strips_[i].area;
   build_influence();
+}
+
+void LiftingLine::set_lift(std::size_t k, double lift_slope, double zero_lift_angle,
+                           double incidence) {
+  SurfaceSpec& spec = surfaces_[k];
+  const bool rebuild = lift_slope != spec.lift_slope;  // M holds the lift slopes, not the angles
+  spec.lift_slope = lift_slope;
+  spec.zero_lift_angle = zero_lift_angle;
+  spec.incidence = incidence;
+  const std::size_t end = offsets_[k] + spec.stations;
+  for (std::size_t i = offsets_[k]; i < end; ++i) {
+    Strip& s = strips_[i];
+    s.lift_slope = lift_slope;
+    s.zero_lift_angle = zero_lift_angle;
+    s.twist = s.section_twist + incidence;
+  }
+  if (rebuild) build_system();
 }
 
 void LiftingLine::solve(const Vec3* air_velocity, double density, Loads& out) {

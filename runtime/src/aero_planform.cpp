@@ -88,7 +88,8 @@ double polyline_length(const SurfaceSpec& spec) {
 /// The basic checks of is_valid, without the strip geometry.
 bool sections_valid(const SurfaceSpec& spec) {
   if (spec.sections == 0 || spec.section_count < 2 || spec.stations < 1) return false;
-  if (!is_finite(spec.lift_slope) || !is_finite(spec.zero_lift_angle)) return false;
+  if (!is_finite(spec.lift_slope) || !is_finite(spec.zero_lift_angle) || !is_finite(spec.incidence))
+    return false;
   bool area = false;
   for (std::size_t j = 0; j < spec.section_count; ++j) {
     const Section& q = spec.sections[j];
@@ -131,7 +132,8 @@ bool build(const SurfaceSpec& spec, Strip* out) {
     strip.aft = aft_raw / aft_raw.norm();
     strip.normal = strip.aft.cross(strip.span);
     strip.chord = chord;
-    strip.twist = twist;
+    strip.section_twist = twist;
+    strip.twist = twist + spec.incidence;
     strip.lift_slope = spec.lift_slope;
     strip.zero_lift_angle = spec.zero_lift_angle;
     strip.area = chord * dl.norm();
@@ -148,7 +150,7 @@ void fill_nan(std::size_t n, Strip* out) {
   for (std::size_t i = 0; i < n; ++i) {
     Strip& s = out[i];
     s.node_a = s.node_b = s.control_point = s.span = s.aft = s.normal = v;
-    s.chord = s.twist = s.lift_slope = s.zero_lift_angle = s.area = nan;
+    s.chord = s.twist = s.section_twist = s.lift_slope = s.zero_lift_angle = s.area = nan;
   }
 }
 
@@ -173,8 +175,9 @@ bool is_valid(const SurfaceSpec& spec) {
 
 bool check_shape(const Section* sections, std::size_t count, std::size_t stations, Spacing spacing,
                  const char* element, Status& status) {
-  // The geometry only: a lift slope of 1 and no zero-lift angle, which is_valid checks to be finite.
-  const SurfaceSpec spec = {sections, count, stations, spacing, 1.0, 0.0};
+  // The geometry only: a lift slope of 1, no zero-lift angle or incidence (is_valid checks them to be
+  // finite).
+  const SurfaceSpec spec = {sections, count, stations, spacing, 1.0, 0.0, 0.0};
   if (is_valid(spec)) return true;
   status.fail(Status::shape_not_valid, element, "shape");
   return false;

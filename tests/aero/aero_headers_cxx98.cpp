@@ -17,8 +17,8 @@ const worldc::aero::Section wing_sections[] = {{{0.25, -5.0, -0.2}, 0.8, -0.03},
 const worldc::aero::Section tail_sections[] = {{{-4.0, -1.5, -0.5}, 0.7, -0.02},
                                                {{-4.0, 1.5, -0.5}, 0.7, -0.02}};
 const worldc::aero::SurfaceSpec surfaces[] = {
-    {wing_sections, 3, worldc::aero::default_stations, worldc::aero::cosine, 6.0, -0.035},
-    {tail_sections, 2, 20, worldc::aero::cosine, 5.5, 0.0}};
+    {wing_sections, 3, worldc::aero::default_stations, worldc::aero::cosine, 6.0, -0.035, 0.01},
+    {tail_sections, 2, 20, worldc::aero::cosine, 5.5, 0.0, 0.0}};
 
 // The typedef trick for a compile-time assertion in C++98: Section stays a POD of five doubles.
 typedef char section_is_five_doubles[sizeof(worldc::aero::Section) == 5 * sizeof(double) ? 1 : -1];

@@ -40,7 +40,7 @@ const Section kSymmetricWing[] = {{{-0.6, -5.0, -0.4}, 0.6, -2.0 * kDeg},
                                   {{-0.6, 5.0, -0.4}, 0.6, -2.0 * kDeg}};
 
 SurfaceSpec symmetric_spec(std::size_t stations) {
-  SurfaceSpec s = {kSymmetricWing, 3, stations, worldc::aero::cosine, 5.9, -1.5 * kDeg};
+  SurfaceSpec s = {kSymmetricWing, 3, stations, worldc::aero::cosine, 5.9, -1.5 * kDeg, 0.0};
   return s;
 }
 
@@ -274,7 +274,7 @@ TEST(TwoSurfaces, WingAndTailBuildAndSolve) {
   const Section tail_sections[] = {{{-5.0, -1.75, -0.6}, 0.9, -1.0 * kDeg},
                                    {{-5.0, 1.75, -0.6}, 0.9, -1.0 * kDeg}};
   SurfaceSpec surfaces[2] = {wing.spec(default_stations, 2.0 * kPi),
-                             {tail_sections, 2, 20, worldc::aero::cosine, 5.5, 0.0}};
+                             {tail_sections, 2, 20, worldc::aero::cosine, 5.5, 0.0, 0.0}};
   for (int influence = 0; influence < 2; ++influence) {
     LiftingLine both(surfaces, 2, influence == 0 ? fixed_wake : aligned_wake);
     LiftingLine wing_alone(&surfaces[0], 1, fixed_wake);
@@ -322,8 +322,8 @@ TEST(Reshape, EqualsALineBuiltWithTheNewSections) {
   const Section tail[] = {{{-5.0, -1.75, -0.6}, 0.9, 0.0}, {{-5.0, 1.75, -0.6}, 0.9, 0.0}};
   const Section bent[] = {{{-5.2, -1.9, -1.1}, 0.8, 2.0 * kDeg}, {{-4.9, 1.7, -0.4}, 1.0, -1.0 * kDeg}};
   const Wing wing = rectangular_wing(kSpan, 6.0);
-  SurfaceSpec first[2] = {wing.spec(default_stations, 2.0 * kPi), {tail, 2, 20, worldc::aero::cosine, 5.5, 0.0}};
-  SurfaceSpec second[2] = {first[0], {bent, 2, 20, worldc::aero::cosine, 5.5, 0.0}};
+  SurfaceSpec first[2] = {wing.spec(default_stations, 2.0 * kPi), {tail, 2, 20, worldc::aero::cosine, 5.5, 0.0, 0.0}};
+  SurfaceSpec second[2] = {first[0], {bent, 2, 20, worldc::aero::cosine, 5.5, 0.0, 0.0}};
   for (int influence = 0; influence < 2; ++influence) {
     const worldc::aero::Influence wake = influence == 0 ? fixed_wake : aligned_wake;
     LiftingLine reshaped(first, 2, wake);

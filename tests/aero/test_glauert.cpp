@@ -143,7 +143,7 @@ TEST_P(Rectangular, LinearWashoutWithinOnePercentOfGlauert) {
   const worldc::aero::Section sections[] = {{{0.0, -0.5 * kSpan, 0.0}, chord, washout},
                                             {{0.0, 0.0, 0.0}, chord, 0.0},
                                             {{0.0, 0.5 * kSpan, 0.0}, chord, washout}};
-  const SurfaceSpec spec = {sections, 3, default_stations, worldc::aero::cosine, c.lift_slope, 0.0};
+  const SurfaceSpec spec = {sections, 3, default_stations, worldc::aero::cosine, c.lift_slope, 0.0, 0.0};
   LiftingLine line(&spec, 1, fixed_wake);
   const std::vector<Vec3> calm(line.size(), Vec3::Zero());
   line.step(calm.data(), worldc::Twist(Vec3::Zero(), -freestream(kSpeed, kAlpha)), kDensity);

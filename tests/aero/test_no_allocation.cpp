@@ -1,7 +1,7 @@
-// No heap allocation in LiftingLine::solve, step (both influences), realign and reshape, with one to three
-// surfaces (up to 120 strips).  tests/support/counting_new counts both operator new (the runtime's
-// std::vector, and anything else in C++) and malloc & co., which Eigen's dynamic matrices and their
-// temporaries use.
+// No heap allocation in LiftingLine::solve, step (both influences), realign, reshape and set_lift,
+// with one to three surfaces (up to 120 strips).  tests/support/counting_new counts both operator
+// new (the runtime's std::vector, and anything else in C++) and malloc & co., which Eigen's dynamic
+// matrices and their temporaries use.
 // Inputs are prepared before each counted window, and no GoogleTest macro runs inside one.
 #include <gtest/gtest.h>
 
@@ -64,8 +64,8 @@ const Section kFin[] = {{{-5.2, 0.0, -0.6}, 1.0, 0.0}, {{-5.6, 0.0, -2.4}, 0.6, 
 void expect_no_heap(std::size_t surface_count, Influence influence) {
   const aero_test::Wing wing = aero_test::rectangular_wing(10.0, 6.0);
   const SurfaceSpec surfaces[3] = {wing.spec(default_stations, 2.0 * kPi),
-                                   {kTail, 2, default_stations, worldc::aero::cosine, 5.5, 0.0},
-                                   {kFin, 2, default_stations, worldc::aero::cosine, 5.5, 0.0}};
+                                   {kTail, 2, default_stations, worldc::aero::cosine, 5.5, 0.0, 0.0},
+                                   {kFin, 2, default_stations, worldc::aero::cosine, 5.5, 0.0, 0.0}};
   LiftingLine line(surfaces, surface_count, influence);
   const std::size_t n = line.size();
   std::vector<Vec3> wind(n), flow(n);
@@ -100,8 +100,21 @@ void expect_no_heap(std::size_t surface_count, Influence influence) {
     line.reshape(0, &wing.sections[0]);
     sink += line.strip(0).control_point.y();
   });
+  // The constants that are not geometry (World::reset): the angles alone, then another lift slope,
+  // which refactorizes the system in place.
+  const Calls angles = count([&] {
+    line.set_lift(surface_count - 1, 5.5, -0.03, 0.02);
+    sink += line.strip(n - 1).twist;
+  });
+  const Calls slope = count([&] {
+    line.set_lift(0, 5.0, 0.01, -0.02);
+    line.step(wind.data(), motion, 1.1);
+    sink += line.full().circulation(0);
+  });
   escape(&sink);
   EXPECT_TRUE(std::isfinite(sink));
+  EXPECT_EQ(angles.news + angles.mallocs, 0u);
+  EXPECT_EQ(slope.news + slope.mallocs, 0u);
   EXPECT_EQ(solve.news, 0u);
   EXPECT_EQ(step.news, 0u);
   EXPECT_EQ(realign.news, 0u);

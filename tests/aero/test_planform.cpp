@@ -41,7 +41,7 @@ TEST(Planform, StraightWingNodesAndControlPoints) {
   const Section s[] = {{{0.5, -4.0, 0.2}, 1.0, 0.0}, {{0.5, 4.0, 0.2}, 1.0, 0.0}};
   for (int spacing = 0; spacing < 2; ++spacing) {
     const std::size_t n = 7;
-    const SurfaceSpec spec = {s, 2, n, spacing == 0 ? uniform : cosine, 6.0, 0.0};
+    const SurfaceSpec spec = {s, 2, n, spacing == 0 ? uniform : cosine, 6.0, 0.0, 0.0};
     ASSERT_TRUE(is_valid(spec));
     const std::vector<Strip> st = strips(spec);
     double area = 0.0;
@@ -69,13 +69,24 @@ TEST(Planform, StraightWingNodesAndControlPoints) {
 // Linear taper and twist: at the control point of arc length s, c = c_root + (c_tip - c_root) s / L.
 TEST(Planform, ChordAndTwistInterpolatedInArcLength) {
   const Section s[] = {{{0.0, 0.0, 0.0}, 2.0, 0.04}, {{0.0, 6.0, 0.0}, 0.5, -0.02}};
-  const SurfaceSpec spec = {s, 2, 9, cosine, 6.0, 0.0};
+  const SurfaceSpec spec = {s, 2, 9, cosine, 6.0, 0.0, 0.0};
   const std::vector<Strip> st = strips(spec);
   for (const Strip& strip : st) {
     const double f = strip.control_point.y() / 6.0;
     EXPECT_NEAR(strip.chord, 2.0 + (0.5 - 2.0) * f, 1e-14);
     EXPECT_NEAR(strip.twist, 0.04 + (-0.02 - 0.04) * f, 1e-15);
+    EXPECT_EQ(strip.section_twist, strip.twist);
     EXPECT_NEAR(strip.area, strip.chord * (strip.node_b - strip.node_a).norm(), 1e-15);
+  }
+  // An incidence adds to every strip's twist, the sections' twist and the geometry unchanged.
+  SurfaceSpec set = spec;
+  set.incidence = 0.03;
+  const std::vector<Strip> raised = strips(set);
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    EXPECT_EQ(raised[i].section_twist, st[i].twist);
+    EXPECT_EQ(raised[i].twist, st[i].twist + 0.03);
+    EXPECT_EQ(raised[i].chord, st[i].chord);
+    EXPECT_TRUE(raised[i].control_point == st[i].control_point);
   }
 }
 
@@ -88,7 +99,7 @@ TEST(Planform, DihedralNormalsAndArcLength) {
   const Section s[] = {{{0.0, -5.0, -h}, 1.0, 0.0}, {{0.0, 0.0, 0.0}, 1.0, 0.0},
                        {{0.0, 5.0, -h}, 1.0, 0.0}};
   const std::size_t n = 10;
-  const SurfaceSpec spec = {s, 3, n, cosine, 6.0, 0.0};
+  const SurfaceSpec spec = {s, 3, n, cosine, 6.0, 0.0, 0.0};
   const std::vector<Strip> st = strips(spec);
   expect_vec_near(st[n / 2].node_a, Vec3::Zero(), 1e-14);
   for (std::size_t i = 0; i < n; ++i) {
@@ -111,7 +122,7 @@ TEST(Planform, SweptAxesOrthonormal) {
   const Section s[] = {{{-4.0 * std::tan(sweep), -4.0, 0.0}, 1.0, 0.0},
                        {{0.0, 0.0, 0.0}, 1.5, 0.0},
                        {{-4.0 * std::tan(sweep), 4.0, 0.0}, 1.0, 0.0}};
-  const SurfaceSpec spec = {s, 3, 8, cosine, 6.0, 0.0};
+  const SurfaceSpec spec = {s, 3, 8, cosine, 6.0, 0.0, 0.0};
   for (const Strip& st : strips(spec)) {
     EXPECT_NEAR(st.span.norm(), 1.0, 1e-15);
     EXPECT_NEAR(st.aft.norm(), 1.0, 1e-15);
@@ -125,7 +136,7 @@ TEST(Planform, SweptAxesOrthonormal) {
 
 TEST(Planform, RejectsUnusableSurfaces) {
   const Section good[] = {{{0.0, -1.0, 0.0}, 1.0, 0.0}, {{0.0, 1.0, 0.0}, 1.0, 0.0}};
-  SurfaceSpec spec = {good, 2, 4, cosine, 6.0, 0.0};
+  SurfaceSpec spec = {good, 2, 4, cosine, 6.0, 0.0, 0.0};
   EXPECT_TRUE(is_valid(spec));
   SurfaceSpec bad = spec;
   bad.section_count = 1;
@@ -138,6 +149,9 @@ TEST(Planform, RejectsUnusableSurfaces) {
   EXPECT_FALSE(is_valid(bad));
   bad = spec;
   bad.lift_slope = kNaN;
+  EXPECT_FALSE(is_valid(bad));
+  bad = spec;
+  bad.incidence = kNaN;
   EXPECT_FALSE(is_valid(bad));
   // A zero chord: at a tip, accepted (its strips' chords, taken inside the span, are positive); inside
   // the span, or at both tips of a two-section surface (no area), refused.

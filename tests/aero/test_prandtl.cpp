@@ -134,6 +134,66 @@ INSTANTIATE_TEST_SUITE_P(AspectAndSlope, Elliptic,
                                            Case{10.0, 2.0 * kPi}, Case{10.0, 5.7}),
                          case_name);
 
+// LiftingLine::set_lift, what World::reset calls for a surface's run-time parameters.  Incidence:
+// a line set to incidence d circulates, to rounding, as a line built with every section's twist
+// raised by d, and as the line without incidence in a flow whose angle of attack is d larger (the
+// fixed wake does not depend on the flow).  Lift slope and zero-lift angle: a line constructed
+// with one lift curve and then set to another solves bit for bit as one constructed with the
+// other, and its lift slope is Prandtl's, CL = a (alpha + d - alpha_L0), a = a0 / (1 + a0 / pi AR)
+// (within 0.5 %; measured 0.25 %: the fixed wake's linearization grows with the angle, here 6 deg).
+TEST(SetLift, IncidenceIsTwistAndAngleOfAttack) {
+  const Wing wing = elliptic_wing(kSpan, 6.0);
+  const double d = 2.5 * kDeg;
+  Wing raised = wing;
+  for (std::size_t j = 0; j < raised.sections.size(); ++j) raised.sections[j].twist += d;
+  const SurfaceSpec plain = wing.spec(default_stations, 5.7);
+  const SurfaceSpec twisted = raised.spec(default_stations, 5.7);
+  LiftingLine set(&plain, 1, fixed_wake), reference(&twisted, 1, fixed_wake);
+  LiftingLine steeper(&plain, 1, fixed_wake);
+  set.set_lift(0, 5.7, 0.0, d);
+  const std::vector<Vec3> calm(set.size(), Vec3::Zero());
+  const worldc::Twist motion(Vec3::Zero(), -freestream(kSpeed, kAlpha));
+  set.step(calm.data(), motion, kDensity);
+  reference.step(calm.data(), motion, kDensity);
+  steeper.step(calm.data(), worldc::Twist(Vec3::Zero(), -freestream(kSpeed, kAlpha + d)), kDensity);
+  const double peak = set.full().circulation.cwiseAbs().maxCoeff();
+  EXPECT_GT(peak, 1.0);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    EXPECT_NEAR(set.full().circulation(k), reference.full().circulation(k), 1e-13 * peak) << i;
+    EXPECT_NEAR(set.full().circulation(k), steeper.full().circulation(k), 1e-13 * peak) << i;
+  }
+  const double force = set.full().wrench.force.norm();
+  EXPECT_NEAR((set.full().wrench.force - reference.full().wrench.force).norm(), 0.0, 1e-13 * force);
+  EXPECT_NEAR((set.full().wrench.moment - reference.full().wrench.moment).norm(), 0.0,
+              1e-13 * force * kSpan);
+}
+
+TEST(SetLift, IsTheLineConstructedWithThem) {
+  const Wing wing = elliptic_wing(kSpan, 6.0);
+  const SurfaceSpec first = wing.spec(default_stations, 2.0 * kPi);
+  LiftingLine line(&first, 1, fixed_wake);
+  const std::vector<Vec3> calm(line.size(), Vec3::Zero());
+  const worldc::Twist motion(Vec3::Zero(), -freestream(kSpeed, kAlpha));
+  const double zero_lift = -1.5 * kDeg, incidence = -0.5 * kDeg;
+  for (double a0 : {4.0, 5.7, 2.0 * kPi}) {
+    line.set_lift(0, a0, zero_lift, incidence);
+    SurfaceSpec spec = wing.spec(default_stations, a0, zero_lift);
+    spec.incidence = incidence;
+    LiftingLine fresh(&spec, 1, fixed_wake);
+    line.step(calm.data(), motion, kDensity);
+    fresh.step(calm.data(), motion, kDensity);
+    EXPECT_TRUE(line.full().circulation == fresh.full().circulation) << a0;
+    EXPECT_TRUE(line.full().induced_velocity == fresh.full().induced_velocity) << a0;
+    const Coefficients k =
+        coefficients(line.full().wrench, kSpeed, kAlpha, kDensity, wing.area, wing.span);
+    const double angle = kAlpha + incidence - zero_lift;
+    std::printf("set_lift a0 %.4f: CL/angle %.6f, Prandtl %.6f\n", a0, k.lift / angle,
+                prandtl_lift_slope(Case{6.0, a0}));
+    EXPECT_NEAR(k.lift / angle / prandtl_lift_slope(Case{6.0, a0}), 1.0, 0.005) << a0;
+  }
+}
+
 // Roll damping.  A roll rate p (about +x, right wing down) moves the point y at (0, 0, p y): the
 // air meets it with an extra upward (-z) p y, an angle of attack p y / V.  In Glauert's variables
 // (y = -(b/2) cos theta, Gamma = 2 b V sum A_n sin n theta) that is alpha(theta) = -k cos theta,

@@ -36,7 +36,7 @@ struct Wing {
   SurfaceSpec spec(std::size_t stations, double lift_slope, double zero_lift_angle = 0.0,
                    worldc::aero::Spacing spacing = worldc::aero::cosine) const {
     SurfaceSpec s = {sections.data(), sections.size(), stations, spacing, lift_slope,
-                     zero_lift_angle};
+                     zero_lift_angle, 0.0};
     return s;
   }
 };

@@ -53,9 +53,11 @@
  *     M_ij  = delta_ij - 1/2 c_i a0_i n_i.W_ij,
  *     rhs_i = 1/2 c_i a0_i V_i (alpha_i - alpha_L0,i).
  *
- * M depends on the geometry and u only: it is built and LU-factorized
- * (partial pivoting) at construction and by realign(); each solve is two
- * triangular solves and one product W Gamma.
+ * W depends on the geometry and u only, M also on the lift slopes: M is
+ * built and LU-factorized (partial pivoting) at construction, by realign()
+ * and reshape(), and by set_lift() when a lift slope changes; each solve is
+ * two triangular solves and one product W Gamma.  The zero-lift angles and
+ * the incidences (in twist_i) enter rhs only.
  *
  * Reported angle: alpha_effective_i = alpha_i + n_i.w_i / V_i (the angle the
  * linear section sees, so that Gamma_i = 1/2 c_i a0_i V_i (alpha_effective_i
@@ -105,7 +107,8 @@
  *
  * Memory: the constructor allocates everything (5 n^2 doubles for n strips:
  * W, M and its LU factors); solve and step allocate nothing.  realign (so
- * also step with aligned_wake) allocates nothing up to about 380 strips;
+ * also step with aligned_wake), reshape and set_lift with another lift
+ * slope refactorize in place and allocate nothing up to about 380 strips;
  * beyond, Eigen's blocked LU needs a matrix-product workspace of about
  * n^2 bytes, which it takes from the stack below EIGEN_STACK_ALLOCATION_LIMIT
  * (128 KB) and from the heap above (measured: 0 allocations at 380 strips,
@@ -193,12 +196,25 @@ public:
    * Deforming geometry: replaces the sections of surface k (k < the
    * surface count of the constructor) by sections[0 .. m-1], m its section
    * count at construction, re-discretizes its strips (same stations,
-   * spacing, lift slope and zero-lift angle), then rebuilds W and M for the
-   * current trailing direction and refactorizes.  No heap up to about 380
+   * spacing, lift slope, zero-lift angle and incidence: the last set_lift's
+   * or the constructor's), then rebuilds W and M for the current trailing
+   * direction and refactorizes.  No heap up to about 380
    * strips (as realign).  Sections that fail is_valid give NaN strips and
    * loads.
    **********************************************************************/
   void reshape(std::size_t k, const Section* sections);
+
+  /**
+   * The constants of surface k (k < the surface count of the constructor)
+   * that are not geometry: its section lift slope a0 [1/rad], zero-lift
+   * angle [rad] and incidence [rad] (SurfaceSpec), as if constructed with
+   * them.  Rewrites its strips' lift slope, zero-lift angle and twist
+   * (section_twist + incidence); if the lift slope changed, rebuilds M from
+   * W (unchanged: the geometry is) and refactorizes it in place, bit for
+   * bit as the constructor would.  No heap (with another lift slope: up to
+   * about 380 strips, as realign).  The values are not checked.
+   **********************************************************************/
+  void set_lift(std::size_t k, double lift_slope, double zero_lift_angle, double incidence);
 
   /**
    * Solves one flow: air_velocity[i] = v_i at control point i [m/s, A axes]
@@ -235,10 +251,11 @@ public:
   }
 
 private:
-  void build_influence();
+  void build_influence();  ///< W for the current trailing direction, then build_system
+  void build_system();     ///< M from W and the strips, then its LU factors
 
   std::vector<Strip> strips_;
-  std::vector<SurfaceSpec> surfaces_;  ///< as constructed; their section pointers are not kept
+  std::vector<SurfaceSpec> surfaces_;  ///< as constructed, then set_lift; section pointers not kept
   std::vector<std::size_t> offsets_;   ///< index of the first strip of each surface
   Influence influence_;
   Vec3 trailing_;

@@ -41,7 +41,8 @@
  * segment midpoint the downwash varies by 160 % along the span, e = 1.03
  * and the lift slope is still 0.8 % from its limit (0.2 % at N = 160).
  * Chord and twist of the strip are interpolated from the sections at the
- * arc length L t_c.
+ * arc length L t_c; the surface's incidence (SurfaceSpec) is added to
+ * that twist.
  *
  * Strip axes (unit vectors):
  *
@@ -120,8 +121,10 @@ inline Section section(double x, double y, double z, double chord, double twist)
   return s;
 }
 
-/// A lifting surface: its sections, its discretization and its linear
-/// section lift curve Cl = lift_slope (alpha - zero_lift_angle).  POD.
+/// A lifting surface: its sections, its discretization, its linear
+/// section lift curve Cl = lift_slope (alpha - zero_lift_angle) and its
+/// incidence, the setting angle of the whole surface: a strip's twist is
+/// that of the sections at its control point plus the incidence.  POD.
 struct SurfaceSpec {
   const Section* sections;    ///< section_count sections, tip to tip (not owned)
   std::size_t section_count;  ///< m >= 2
@@ -129,6 +132,7 @@ struct SurfaceSpec {
   Spacing spacing;            ///< node spacing (cosine)
   double lift_slope;          ///< a0, section lift slope [1/rad] (2 pi for thin airfoil theory)
   double zero_lift_angle;     ///< alpha_L0, section zero-lift angle [rad] (< 0 for positive camber)
+  double incidence;           ///< [rad], leading edge up, added to every section's twist (0)
 };
 
 /// One strip of a discretized surface (see the file comment).  All vectors
@@ -141,7 +145,8 @@ struct Strip {
   Vec3 aft;                ///< a: -x made orthogonal to s, unit
   Vec3 normal;             ///< n = a x s, unit
   double chord;            ///< c at the control point [m]
-  double twist;            ///< twist at the control point [rad]
+  double twist;            ///< section_twist + the surface's incidence [rad]
+  double section_twist;    ///< the sections' twist at the control point [rad]
   double lift_slope;       ///< a0 of the surface [1/rad]
   double zero_lift_angle;  ///< alpha_L0 of the surface [rad]
   double area;             ///< S = c |P_{i+1} - P_i| [m^2]
@@ -149,7 +154,7 @@ struct Strip {
 
 /**
  * True if spec can be discretized: sections non-null, section_count >= 2,
- * stations >= 1, every number finite, every chord > 0 (>= 0 at the two tips,
+ * stations >= 1, every number finite (the incidence too), every chord > 0 (>= 0 at the two tips,
  * one of them > 0 when there are only two sections), L > 0, and no strip
  * whose bound segment is parallel to x (|s x x| <= 1e-9).
  **********************************************************************/
