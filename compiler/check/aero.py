@@ -15,8 +15,9 @@ from ..diagnostics import Note, Sink
 
 # Below this fraction of its length, a span segment has no extent across x (it lies along the chord).
 _ALONG_X = 1e-6
-# 'wake aligned' and 'shape input' refactorize each step: Eigen's LU of an n x n matrix needs no heap
-# up to about 380 strips (tests/aero/test_no_allocation.cpp); the limit keeps a margin.
+# 'wake aligned' and 'shape input' refactorize each step, a 'lift_slope parameter' at each World::reset:
+# Eigen's LU of an n x n matrix needs no heap up to about 380 strips (tests/aero/test_no_allocation.cpp);
+# the limit keeps a margin.
 MAX_REBUILT_STRIPS = 360
 # A normal whose z component is below this is vertical (a fin): either listing order is allowed.
 _VERTICAL = math.sin(math.radians(1.0))
@@ -29,9 +30,12 @@ def aero(world: model.Model, element: model.Aero, sink: Sink) -> None:
                    Note(f"declare 'surface NAME : {element.name}' with its sections"))
     strips = sum(s.stations for s in surfaces)
     rebuilt = "'wake aligned'" if element.wake == "aligned" else next((f"'shape input' (surface '{s.name}')" for s in surfaces if s.shape_input), None)
-    if rebuilt and strips > MAX_REBUILT_STRIPS:
-        sink.error("E341", f"aero element '{element.name}' has {strips} strips; with {rebuilt} it may have at most {MAX_REBUILT_STRIPS}",
-                   element.span, Note(f"the influence matrix is then refactorized in every step, which stays off the heap up to {MAX_REBUILT_STRIPS} strips; use fewer stations"))
+    reset = next((f"'lift_slope parameter' (surface '{s.name}')" for s in surfaces if "lift_slope" in s.parameters), None)
+    if (rebuilt or reset) and strips > MAX_REBUILT_STRIPS:
+        when = "in every step" if rebuilt else "at each reset with another lift slope"
+        sink.error("E341", f"aero element '{element.name}' has {strips} strips; with {rebuilt or reset} it may have at most {MAX_REBUILT_STRIPS}",
+                   element.span, Note(f"the influence matrix is then refactorized {when}, which stays off the heap up to {MAX_REBUILT_STRIPS} strips; "
+                                      "use fewer stations"))
 
 
 def surface(surface: model.Surface, sink: Sink) -> None:

@@ -36,7 +36,8 @@ def _listing(what: str, properties: tuple[str, ...]) -> str:
 
 _FRAME = ("position", "orientation", "twist_parent", "ellipsoid", "velocity", "angular_velocity")
 _AERO = ("position", "orientation", "density", "wake", "reference_area", "reference_span", "reference_chord")
-_SURFACE = ("section", "geometry", "planform", "reference", "lift_slope", "zero_lift_angle", "stations", "spacing", "shape")
+_SURFACE = ("section", "geometry", "planform", "reference", "lift_slope", "zero_lift_angle", "incidence", "stations", "spacing",
+            "shape")
 
 KINDS: dict[str, DeclarationKind] = {
     k.keyword: k

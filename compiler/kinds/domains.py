@@ -1,6 +1,6 @@
 """The domain of every value a world reads at run time: one record per input kind, read by `plan` (the
-checks of World::synchronize and of run's query arguments), by `resolve` (wind parameters given as
-constants) and by the reference's tables (dsl/REFERENCE.md §6.3, a test compares them).
+checks of World::synchronize and of run's query arguments), by `resolve` (wind parameters and a surface's
+lift constants given as constants) and by the reference's tables (dsl/REFERENCE.md §6.3, a test compares them).
 
 The bounds are chosen so that no accepted value can make an output non-finite: each output is a
 short product of inputs, and the largest such product stays far below the largest double (1.8e308).
@@ -86,5 +86,9 @@ DOMAINS: dict[str, Domain] = {
         Domain("alleviation", 0.0, 1.0, "1", "gust alleviation factor F_g", "a factor of CS-25.341"),
         Domain("unit_component", -1.0, 1.0, "1", "components of the gust direction", "those of a unit vector"),
         Domain("chord", 1e-3, 1e3, "m", "chord of a lifting-surface section", "a strip's area divides by it"),
+        Domain("lift_slope", 1e-3, 1e3, "1/rad", "section lift slope of a lifting surface",
+               "positive (thin-airfoil theory gives 2 pi): a section without slope has no lift; 1e3 is far beyond any section"),
+        Domain("surface_angle", -math.pi / 2, math.pi / 2, "rad", "incidence and zero-lift angle of a lifting surface",
+               "the section lift is linear, a model of small angles: beyond +-pi/2 a section would meet the flow from behind"),
     )
 }

@@ -2,7 +2,8 @@
 
 For one `model.Aero` and its surfaces, decides the member names, the constant section data from which
 the lifting line is built at construction (influence matrix computed and factorized once), and where
-each surface's strips start. The per-step statements, which need the frame trees, are planned in `plan`.
+each surface's strips start. The per-step statements, which need the frame trees, and those of
+World::reset for a surface's run-time parameters are planned in `aero_step`.
 """
 
 from __future__ import annotations
@@ -27,6 +28,9 @@ class SurfacePlan:
     lift_slope: float  # [1/rad]
     zero_lift_angle: float  # [rad]
     incidence: float  # [rad]
+    # lift_slope, zero_lift_angle, incidence: those that are run-time parameters (the values above are
+    # their defaults, with which the lifting line is built)
+    parameters: tuple[str, ...] = ()
 
     @property
     def data_name(self) -> str:
@@ -43,6 +47,7 @@ class AeroBinding:
     strips: int
     surfaces: tuple[SurfacePlan, ...]
     per_step: tuple = ()
+    on_reset: tuple = ()  # View::reset: the run-time parameters of its surfaces, set in the lifting line
 
 
 def bind(element: model.Aero, surfaces: tuple[model.Surface, ...], member: str, winds_member: str) -> AeroBinding:
@@ -52,7 +57,7 @@ def bind(element: model.Aero, surfaces: tuple[model.Surface, ...], member: str, 
         summary = f"{surface.stations} strips, {surface.spacing} spacing, {len(surface.sections)} sections"
         plans.append(SurfacePlan(surface.name, element.name, SurfaceTag(surface.name), offset, surface.stations, summary,
                                  surface.sections, surface.spacing, surface.lift_slope, surface.zero_lift_angle,
-                                 surface.incidence))
+                                 surface.incidence, surface.parameters))
         offset += surface.stations
     # The surfaces' array points at the sections, so it is built in the factory: as namespace-scope data
     # it would be a writable (relocated) object, and the generated code keeps no writable static data.

@@ -1,5 +1,6 @@
 """Part of the plan stage: each aero element's lifting line stepped in the flow: the new sections of its
-deforming surfaces, the wind of every field at its control points, its twist relative to the Earth frame.
+deforming surfaces, the wind of every field at its control points, its twist relative to the Earth frame;
+and the run-time parameters of its surfaces, which World::reset sets in the lifting line.
 """
 
 from __future__ import annotations
@@ -7,6 +8,8 @@ from __future__ import annotations
 import dataclasses
 
 from .. import naming
+from ..kinds import units
+from ..resolve import aero as resolve_aero
 from ..resolve import model
 from .aero import AeroBinding, bind
 from .ir import (TWIST, VEC3, Assign, Braced, Call, Comment, Declare, Do, Element, Field, Input, Integer, Local, Loop, Make,
@@ -66,7 +69,31 @@ class AeroPlanning:
         else:
             value = Number(density.values[0])
         lines.append(Do(Method(line, "step", (Member(binding.winds_member), motion, value))))
-        return dataclasses.replace(binding, per_step=tuple(lines))
+        on_reset = []
+        for index, surface in enumerate(binding.surfaces):
+            on_reset += self._surface_parameters(surface, index, line)
+        return dataclasses.replace(binding, per_step=tuple(lines), on_reset=tuple(on_reset))
+
+    def _surface_parameters(self, surface, index: int, line: Member) -> list:
+        """A surface's run-time parameters (SURFACE.lift_slope, .zero_lift_angle, .incidence): their
+        fields, checks and defaults, and the statement of View::reset that sets all three in the lifting
+        line (the constant ones as numbers)."""
+        if not surface.parameters:
+            return []
+        name = surface.name
+        fields, values = [], []
+        for spec in resolve_aero.LIFT:
+            default = getattr(surface, spec.name)
+            if spec.name not in surface.parameters:
+                values.append(Number(default))
+                continue
+            unit = units.SI_UNIT[spec.kind]
+            fields.append(Variable(T("double"), spec.name, f"{spec.meaning} [{unit}]"))
+            self._parameter(f"{name}.{spec.name}", unit, f"{spec.meaning} (surface '{name}')", spec.domain, Number(default))
+            values.append(Field(Field(Member("parameters_"), name), spec.name))
+        self.parameter_groups.append(InputGroup(name, tuple(fields)))
+        return [Comment(f"surface '{name}': lift slope [1/rad], zero-lift angle [rad], incidence [rad]"),
+                Do(Method(line, "set_lift", (Integer(index), *values)))]
 
     def _surface_shape(self, surface: model.Surface, index: int, binding, groups, defaults, columns, checks) -> list:
         """`shape input`: one input per section (the declared section by default), checked, and the

@@ -99,7 +99,8 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                                     frame.twist_parent, frame.moving, self.depth[frame.name], frame.ellipsoid == "wgs84"))
         groups, defaults, columns, checks, edges, updates = self._inputs(order)
         winds = []
-        # Run-time parameters, of the winds here and of the aero elements (_aero_step): _parameter.
+        # Run-time parameters, of the winds here and of the aero elements and their surfaces (_aero_step):
+        # _parameter.
         self.parameter_groups, self.parameters, self.parameter_defaults, self.parameter_checks = [], [], [], []
         for wind in self.world.winds:
             binding = plan_wind.bind(wind, self._name(naming.wind_field(wind.name)))
@@ -198,7 +199,8 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             parameters=tuple(self.parameters),
             parameter_defaults=tuple(self.parameter_defaults),
             parameter_checks=tuple(self.parameter_checks),
-            reset_statements=tuple(s for w in winds for s in ([Comment(f"wind '{w.name}'"), *w.on_reset] if w.on_reset else [])),
+            reset_statements=tuple(s for w in winds for s in ([Comment(f"wind '{w.name}'"), *w.on_reset] if w.on_reset else []))
+            + tuple(s for a in aeros for s in a.on_reset),
             dependencies=tuple(dict.fromkeys([w.parameters["file"].text for w in self.world.winds if "file" in w.parameters]
                                              + [s.geometry for s in self.world.surfaces if s.geometry is not None])),
         )

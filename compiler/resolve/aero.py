@@ -3,8 +3,9 @@ lifting surfaces, from the syntax tree to `model.Aero`, `model.Frame` and `model
 
 Called through the declaration registry (kinds/declarations.py) with a `resolve_context.Context`, whose
 readers (values with units, scalars, single words, frame names, property lines) it uses.
-Reports E2xx vocabulary errors, E311 value shapes, E340 structure and E342 section files; the
-geometric rules that need whole surfaces (E341) are in `check`.
+Reports E2xx vocabulary errors, E310 values outside their domains, E311 value shapes (and 'parameter' in
+a surface's geometry), E340 structure and E342 section files; the geometric rules that need whole
+surfaces (E341) are in `check`.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from . import frames as resolve_frames
 from ..read import sections
 from ..read import syntax
 from ..diagnostics import Note, suggest
-from ..kinds import coordinates
+from ..kinds import coordinates, domains
 from .context import Context
 
 WAKES = ("fixed", "aligned")
@@ -28,6 +29,27 @@ REFERENCES = ("quarter_chord", "leading_edge")
 DEFAULT_LIFT_SLOPE = 2.0 * math.pi
 DEFAULT_STATIONS = 40
 MAX_STATIONS = 1000
+
+
+@dataclasses.dataclass(frozen=True)
+class Lift:
+    """A property of a surface that is not its geometry: a constant, or a run-time parameter
+    (`NAME parameter DEFAULT`, World::reset) named SURFACE.NAME."""
+
+    name: str
+    kind: str  # its unit kind (kinds/units.py)
+    domain: str  # kinds/domains.py: a constant, a default and a run-time value lie in it
+    default: float  # [SI] where the surface is silent
+    meaning: str  # for messages, describe and the parameter's field
+    example: str  # a value as written, for the message of a 'parameter' without its default
+
+
+LIFT = (Lift("lift_slope", "lift_slope", "lift_slope", DEFAULT_LIFT_SLOPE, "section lift slope", "5.7 per_rad"),
+        Lift("zero_lift_angle", "angle", "surface_angle", 0.0, "zero-lift angle of the sections", "-2 deg"),
+        Lift("incidence", "angle", "surface_angle", 0.0, "incidence, added to every section's twist", "1 deg"))
+# The surface's geometry and discretization, from which the strips and their influence matrix are built
+# at compile time: never a run-time parameter.
+GEOMETRY = ("section", "geometry", "planform", "reference", "stations", "spacing", "shape")
 # The reference geometry of an element's coefficients (all three or none): property, unit kind, meaning.
 REFERENCE_GEOMETRY = (("reference_area", "area", "the reference area S of the coefficients"),
                       ("reference_span", "length", "the reference span b of the rolling and yawing moments"),
@@ -96,6 +118,8 @@ def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.
         ok = False
     if not ok or parent is None:
         return None
+    if not _no_parameter(ctx, props, name):
+        return None
     reference = "quarter_chord"
     if "reference" in props:
         word = _choice(ctx, props["reference"], REFERENCES, "'reference' is quarter_chord or leading_edge: the line the section points lie on")
@@ -106,12 +130,16 @@ def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.
     if "stations" in props:
         stations, stations_span = _stations(ctx, props["stations"])
     found = _sections(ctx, decl, props, ctx.attachments, stations)
-    lift_slope = DEFAULT_LIFT_SLOPE
-    if "lift_slope" in props:
-        lift_slope = ctx.scalar(props["lift_slope"], "lift_slope", "section lift slope (per_rad or per_deg)")
-    zero_lift = 0.0
-    if "zero_lift_angle" in props:
-        zero_lift = ctx.scalar(props["zero_lift_angle"], "angle", "zero-lift angle of the sections")
+    lift = {}
+    parameters = []
+    for spec in LIFT:
+        lift[spec.name] = spec.default
+        if spec.name in props:
+            given = _lift(ctx, props[spec.name], spec, name)
+            ok = ok and given is not None
+            if given is not None:
+                lift[spec.name] = given[0]
+                parameters += [spec.name] if given[1] else []
     spacing = "cosine"
     if "spacing" in props:
         word = _choice(ctx, props["spacing"], SPACINGS, "'spacing' is cosine (clustered toward the tips) or uniform")
@@ -121,17 +149,53 @@ def surface(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.
         word = _choice(ctx, props["shape"], ("input",), "'shape input' makes the sections per-step inputs (deforming geometry); the declared sections are their default")
         shape_input = word is not None
         ok = ok and word is not None
-    if not ok or found is None or lift_slope is None or zero_lift is None or stations is None or spacing is None:
-        return None
-    if lift_slope <= 0:
-        sink.error("E310", "'lift_slope' must be positive", props["lift_slope"].args[0].span)
+    if not ok or found is None or stations is None or spacing is None:
         return None
     if reference == "leading_edge":
         # The quarter-chord point lies a quarter chord aft (-x of the element) of the leading edge.
         found = [dataclasses.replace(s, point=(s.point[0] - 0.25 * s.chord, s.point[1], s.point[2])) for s in found]
     geometry = props["geometry"].args[0].text if "geometry" in props else None
-    return model.Surface(name, decl.name.span, parent.text, parent.span, tuple(found), lift_slope, zero_lift,
-                         stations, stations_span, spacing, index, geometry, shape_input)
+    return model.Surface(name, decl.name.span, parent.text, parent.span, tuple(found), lift["lift_slope"], lift["zero_lift_angle"],
+                         stations, stations_span, spacing, index, geometry, shape_input, lift["incidence"], tuple(parameters))
+
+
+def _no_parameter(ctx: Context, props, surface: str) -> bool:
+    """False, after an E311 for each, if a property of the surface's geometry says 'parameter'."""
+    ok = True
+    for key in GEOMETRY:
+        given = props.get(key)
+        for prop in (given if isinstance(given, list) else [given] if given is not None else []):
+            word = next((a for a in prop.args if isinstance(a, syntax.Word) and a.text == "parameter"), None)
+            if word is not None:
+                ctx.sink.error("E311", f"'{key}' of surface '{surface}' is geometry, compiled into its strips: it cannot be a "
+                               "run-time parameter", word.span,
+                               Note("its lift_slope, zero_lift_angle and incidence may be; 'incidence parameter 1 deg' adds to "
+                                    "every section's twist"))
+                ok = False
+    return ok
+
+
+def _lift(ctx: Context, prop: syntax.Property, spec: Lift, surface: str) -> tuple[float, bool] | None:
+    """`NUMBER UNIT` or `parameter NUMBER UNIT`: the value in SI (the default of a parameter), in its
+    domain, and whether it is a run-time parameter."""
+    args = prop.args
+    parameter = bool(args) and isinstance(args[0], syntax.Word) and args[0].text == "parameter"
+    if parameter:
+        if len(args) == 1:
+            ctx.sink.error("E311", f"'parameter' needs the default after it, e.g. '{spec.name} parameter {spec.example}'", args[0].span)
+            return None
+        if isinstance(args[1], syntax.Word) and args[1].text in ("input", "parameter"):
+            ctx.sink.error("E311", f"the default of a parameter is a value, not '{args[1].text}'", args[1].span)
+            return None
+        prop = syntax.Property(prop.name, args[1:], prop.span)
+    value = ctx.scalar(prop, spec.kind, f"{spec.meaning}, or 'parameter' and its default")
+    if value is None:
+        return None
+    domain = domains.DOMAINS[spec.domain]
+    if not domain.contains(value):
+        ctx.sink.error("E310", f"'{spec.name}' of surface '{surface}' must lie in {domain.text}", prop.args[0].span)
+        return None
+    return value, parameter
 
 
 def _choice(ctx: Context, prop: syntax.Property, words, usage: str) -> syntax.Word | None:

@@ -194,6 +194,9 @@ class Surface:
     geometry: str | None = None  # the sections file as written, if the sections come from one
     shape_input: bool = False  # 'shape input': the sections are per-step inputs (the declared ones by default)
     incidence: float = 0.0  # [rad], the setting angle of the whole surface, added to every section's twist
+    # Which of lift_slope, zero_lift_angle, incidence are run-time parameters (World::reset), in that
+    # order; the values above are then their defaults.
+    parameters: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -77,7 +77,36 @@ aero EllipticPlanform : Wing               # the same ellipse by name: zero-chor
     reference_chord 2 m
 surface EllipticPlanformWing : EllipticPlanform
     planform   elliptic span 12 m root_chord 2.546479089470325 m
-    lift_slope 5.7 per_rad
+    lift_slope parameter 5.7 per_rad       # a run-time parameter: the runs with --param set others
+
+aero Incidence : Wing                      # a tapered, twisted wing with run-time incidence and zero-lift angle
+    density 1.225 kg/m^3
+surface IncidenceWing : Incidence
+    section (0, -4, 0) m  chord 0.8 m  twist -2 deg
+    section (0,  0, 0) m  chord 1.2 m
+    section (0,  4, 0) m  chord 0.8 m  twist -2 deg
+    lift_slope      5.7 per_rad
+    zero_lift_angle parameter -1 deg
+    incidence       parameter 0 deg
+
+aero Raised : Wing                         # the same wing, its twists 3 deg higher, as constants
+    density 1.225 kg/m^3
+surface RaisedWing : Raised
+    section (0, -4, 0) m  chord 0.8 m  twist 1 deg
+    section (0,  0, 0) m  chord 1.2 m  twist 3 deg
+    section (0,  4, 0) m  chord 0.8 m  twist 1 deg
+    lift_slope      5.7 per_rad
+    zero_lift_angle -1 deg
+
+aero Pitched : Wing                        # the same wing pitched up 3 deg: the air meets it 3 deg steeper
+    density     1.225 kg/m^3
+    orientation euler321 (0 deg, 3 deg, 0 deg)
+surface PitchedWing : Pitched
+    section (0, -4, 0) m  chord 0.8 m  twist -2 deg
+    section (0,  0, 0) m  chord 1.2 m
+    section (0,  4, 0) m  chord 0.8 m  twist -2 deg
+    lift_slope      5.7 per_rad
+    zero_lift_angle -1 deg
 
 aero Rect : Wing
     density 1.225 kg/m^3
@@ -116,6 +145,13 @@ query rect_alpha     = angle_of_attack of RectWing
 query rect_gamma     = circulation of RectWing
 query flex           = aero_wrench of Flex in Wing
 query flex_delta     = delta_wrench of Flex in Wing
+query incidence       = aero_wrench of Incidence in Wing
+query incidence_delta = delta_wrench of Incidence in Wing
+query incidence_gamma = circulation of IncidenceWing
+query raised          = aero_wrench of Raised in Wing
+query raised_delta    = delta_wrench of Raised in Wing
+query raised_gamma    = circulation of RaisedWing
+query pitched_gamma   = circulation of PitchedWing
 """
 
 
@@ -153,9 +189,32 @@ CASES = [
 ]
 
 
+# The run-time parameters of a second run of the same program (World::reset, `run --param`): IncidenceWing
+# 2 deg up and its zero-lift angle 1 deg lower, so 4 deg steeper than at its defaults, as RaisedWing's 3 deg
+# of twist with its -1 deg of zero-lift angle are; the elliptic planform's section lift slope 4 per rad.
+RESET = {"IncidenceWing.incidence": math.radians(2.0), "IncidenceWing.zero_lift_angle": math.radians(-2.0),
+         "EllipticPlanformWing.lift_slope": 4.0}
+
+
 @pytest.fixture(scope="module")
-def results(tmp_path_factory, cache):
-    folder = tmp_path_factory.mktemp("aero")
+def folder(tmp_path_factory):
+    return tmp_path_factory.mktemp("aero")
+
+
+@pytest.fixture(scope="module")
+def reset(folder, results, cache):
+    """The rows of the program run again with the parameters RESET (results wrote its files)."""
+    settings = [a for name, value in RESET.items() for a in ("--param", f"{name}={value!r}")]
+    done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "reset.csv"),
+                      *settings, env=cache)
+    assert done.returncode == 0, done.stderr
+    with open(folder / "reset.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    return {name: {key: float(value) for key, value in row.items()} for (name, *_), row in zip(CASES, rows)}
+
+
+@pytest.fixture(scope="module")
+def results(folder, cache):
     (folder / "aerotest.world").write_text(WORLD)
     (folder / "elliptic.sections").write_text(_sections())
     header = ["t", "Wing.position.x", "Wing.position.y", "Wing.position.z", "Wing.velocity.x", "Wing.velocity.y", "Wing.velocity.z",
@@ -370,3 +429,56 @@ def test_shape_input_reshapes_the_surface_each_step(results):
                 want = np.array([row[f"rect{kind}.{part}.{c}"] for c in "xyz"])
                 scale = abs(row["rect.force.z"]) * (RECT_SPAN if part == "moment" else 1.0)
                 assert np.abs(got - want).max() <= 1e-9 * scale, (case, kind, part, got, want)
+
+
+def test_incidence_is_twist_and_a_steeper_flow(results, reset):
+    """A surface's incidence and zero-lift angle set by World::reset (issue 14): IncidenceWing reset 2 deg
+    up with a zero-lift angle 1 deg lower circulates in every row (clean, uniform wind, vortex pair,
+    rolling) as RaisedWing, compiled with every twist 3 deg higher, and loads its element alike; and as
+    PitchedWing, the wing without incidence on an element pitched 3 deg up (the flow 3 deg steeper in
+    its axes; its fixed wake is along its own -x, so only the circulation compares). At their defaults
+    (the first run) IncidenceWing is 4 deg less steep: not the same."""
+    for case, row in reset.items():
+        gamma = np.array([row[f"incidence_gamma.{k}"] for k in range(1, 41)])
+        peak = np.abs(gamma).max()
+        assert peak > 1.0, case
+        for other in ("raised_gamma", "pitched_gamma"):
+            want = np.array([row[f"{other}.{k}"] for k in range(1, 41)])
+            assert np.abs(gamma - want).max() <= 1e-12 * peak, (case, other, np.abs(gamma - want).max() / peak)
+        scale = np.linalg.norm(_wrench(row, "raised")[0])
+        for name, reference in (("incidence", "raised"), ("incidence_delta", "raised_delta")):
+            (force, moment), (want_force, want_moment) = _wrench(row, name), _wrench(row, reference)
+            assert np.abs(force - want_force).max() <= 1e-12 * scale, (case, name, force, want_force)
+            assert np.abs(moment - want_moment).max() <= 1e-12 * scale * RECT_SPAN, (case, name, moment, want_moment)
+        before = np.array([results[case][f"incidence_gamma.{k}"] for k in range(1, 41)])
+        assert np.abs(gamma - before).max() > 0.1 * peak, case
+        # The elements without a parameter that changed give the same numbers, bit for bit.
+        same = [c for c in row if not c.startswith(("incidence", "elliptic_planform", "elliptic_coefficients"))]
+        assert len(same) > 200 and all(row[c] == results[case][c] for c in same), case
+
+
+def test_a_reset_lift_slope_is_prandtl_s(results, reset):
+    """The elliptic planform's section lift slope set by World::reset to 4 per rad: CL / alpha is
+    Prandtl's a0 / (1 + a0 / (pi AR)) for it, within 0.25 % as for the compiled 5.7 (AERODYNAMICS.md §13),
+    and e = 1; the coefficients query sees it."""
+    area = math.pi * ELLIPTIC_SPAN * ELLIPTIC_ROOT / 4.0
+    aspect = ELLIPTIC_SPAN**2 / area
+    for a0, rows in ((A0, results), (RESET["EllipticPlanformWing.lift_slope"], reset)):
+        cl, cdi = _coefficients(rows["clean"], "elliptic_planform", area)
+        prandtl = a0 / (1.0 + a0 / (math.pi * aspect))
+        print(f"elliptic planform, a0 {a0}: CL/alpha / Prandtl - 1 = {cl / ALPHA / prandtl - 1:+.5f}")
+        assert abs(cl / ALPHA / prandtl - 1.0) < 0.0025, (a0, cl / ALPHA, prandtl)  # measured -0.20 % and -0.15 %
+        assert abs(cl**2 / (math.pi * aspect * cdi) - 1.0) < 0.005
+        assert abs(rows["clean"]["elliptic_coefficients.CL"] / cl - 1.0) < 1e-9
+
+
+def test_a_reset_out_of_its_domain_is_refused(folder, results, cache):
+    """World::reset refuses a surface's parameter outside its domain, naming the surface and the field;
+    run writes nothing."""
+    for setting, message in (("IncidenceWing.incidence=1.6", "'IncidenceWing' incidence is outside its domain [-pi/2, pi/2] rad"),
+                             ("EllipticPlanformWing.lift_slope=0", "'EllipticPlanformWing' lift_slope is outside its domain [1e-3, 1e3] 1/rad")):
+        out = folder / "refused.csv"
+        done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(out), "--param", setting,
+                          env=cache)
+        assert done.returncode == 1 and message in done.stderr, (setting, done.stderr)
+        assert not out.exists()

@@ -92,8 +92,11 @@ AERO_OPTIONS = {
     "geometry": [(None, '    geometry "minimal.sections"\n')],
     "planform": [(None, "    planform elliptic span 10 m root_chord 1 m\n    stations 8\n")],
     "reference": [(None, AERO_DEFAULT[1] + f"    reference {r}\n") for r in resolve_aero.REFERENCES],
-    "lift_slope": [(None, AERO_DEFAULT[1] + "    lift_slope 5.7 per_rad\n")],
-    "zero_lift_angle": [(None, AERO_DEFAULT[1] + "    zero_lift_angle -2 deg\n")],
+    # The surface's lift constants, each also as a run-time parameter (World::reset sets it).
+    "lift_slope": [(None, AERO_DEFAULT[1] + "    lift_slope 5.7 per_rad\n"), (None, AERO_DEFAULT[1] + "    lift_slope parameter 5.7 per_rad\n")],
+    "zero_lift_angle": [(None, AERO_DEFAULT[1] + "    zero_lift_angle -2 deg\n"),
+                        (None, AERO_DEFAULT[1] + "    zero_lift_angle parameter -2 deg\n")],
+    "incidence": [(None, AERO_DEFAULT[1] + "    incidence 1 deg\n"), (None, AERO_DEFAULT[1] + "    incidence parameter 1 deg\n")],
     "stations": [(None, AERO_DEFAULT[1] + "    stations 8\n")],
     "spacing": [(None, AERO_DEFAULT[1] + f"    spacing {s}\n") for s in resolve_aero.SPACINGS],
     "shape": [(None, AERO_DEFAULT[1] + "    shape input\n")],
