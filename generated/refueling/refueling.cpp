@@ -61,6 +61,7 @@ Parameters::Parameters()
     VerticalGust.start = 0.0;
     VerticalGust.design_velocity = 8.0;
     ReceiverAero.density = 0.55;
+    ReceiverWing.incidence = 0.0;
 }
 
 const char* parameter_name(int index)
@@ -74,6 +75,7 @@ const char* parameter_name(int index)
         "VerticalGust.start",
         "VerticalGust.design_velocity",
         "ReceiverAero.density",
+        "ReceiverWing.incidence",
         0
     };
     return index >= 0 && index < parameter_count ? texts[index] : 0;
@@ -90,6 +92,7 @@ const char* parameter_unit(int index)
         "m",
         "m/s",
         "kg/m^3",
+        "rad",
         0
     };
     return index >= 0 && index < parameter_count ? texts[index] : 0;
@@ -128,6 +131,9 @@ bool set_parameter(Parameters& parameters, int index, double value)
     case 7:
         parameters.ReceiverAero.density = value;
         return true;
+    case 8:
+        parameters.ReceiverWing.incidence = value;
+        return true;
     default:
         return false;
     }
@@ -152,6 +158,8 @@ double get_parameter(const Parameters& parameters, int index)
         return parameters.VerticalGust.design_velocity;
     case 7:
         return parameters.ReceiverAero.density;
+    case 8:
+        return parameters.ReceiverWing.incidence;
     default:
         return 0.0;
     }
@@ -719,6 +727,8 @@ void World::reset(const Parameters& parameters, worldc::Status& status)
                          "VerticalGust", "design_velocity", "[-1e5, 1e5] m/s", status);
     worldc::check_within(parameters.ReceiverAero.density, 1.0e-6, 100.0, "ReceiverAero", "density",
                          "[1e-6, 100] kg/m^3", status);
+    worldc::check_within(parameters.ReceiverWing.incidence, -1.5707963267948966, 1.5707963267948966,
+                         "ReceiverWing", "incidence", "[-pi/2, pi/2] rad", status);
     if (status.is_ok()) {
         view_.reset(parameters);
     }
@@ -737,6 +747,8 @@ void View::reset(const Parameters& parameters)
     // wind 'VerticalGust'
     wind_VerticalGust_.set(parameters_.VerticalGust.design_velocity, 106.68,
                            parameters_.VerticalGust.start, worldc::Vec3(0.0, 0.0, -1.0));
+    // surface 'ReceiverWing': lift slope [1/rad], zero-lift angle [rad], incidence [rad]
+    aero_ReceiverAero_.set_lift(0, 5.7, -0.03490658503988659, parameters_.ReceiverWing.incidence);
     step(Inputs());
 }
 

@@ -130,6 +130,9 @@ struct VerticalGust {
 struct ReceiverAero {
     double density;  // air density [kg/m^3]
 };
+struct ReceiverWing {
+    double incidence;  // incidence, added to every section's twist [rad]
+};
 }  // namespace parameters
 
 struct Parameters {
@@ -138,12 +141,13 @@ struct Parameters {
     parameters::Turbulence Turbulence;
     parameters::VerticalGust VerticalGust;
     parameters::ReceiverAero ReceiverAero;
+    parameters::ReceiverWing ReceiverWing;
 };
 
 // The run-time parameters by index, 0 to parameter_count - 1, named as `worldc describe` names them
 // (a vector's components are three parameters), for a host that chooses them from text: run's
 // --param, the FMU, a campaign. The domains are World::reset's to check.
-const int parameter_count = 8;
+const int parameter_count = 9;
 const char* parameter_name(int index);  // 0 beyond the last
 const char* parameter_unit(int index);  // SI, as describe prints it; 0 beyond the last
 // Sets one in parameters: false for an index beyond the last or, for a whole-number parameter (a

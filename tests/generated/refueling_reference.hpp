@@ -487,6 +487,22 @@ inline std::vector<unsigned long long> refueling_bits(
   v.hose_wind(points, 2, winds, valid_arguments());
   vec(winds[0].xyz());
   vec(winds[1].xyz());
+  // The lifting line: its wrench, mean wind and spanwise results (the surfaces' parameters reach them).
+  vec(v.receiver_delta().force());
+  vec(v.receiver_delta().moment());
+  vec(v.receiver_mean_wind().xyz());
+  const refueling::wing_circulation_type wing_gamma = v.wing_circulation();
+  const refueling::wing_alpha_type wing_alpha = v.wing_alpha();
+  for (std::size_t i = 0; i < wing_gamma.size(); ++i) {
+    append_bits(b, wing_gamma.value(i));
+    append_bits(b, wing_alpha.value(i));
+  }
+  const refueling::tail_circulation_type tail_gamma = v.tail_circulation();
+  const refueling::tail_alpha_type tail_alpha = v.tail_alpha();
+  for (std::size_t i = 0; i < tail_gamma.size(); ++i) {
+    append_bits(b, tail_gamma.value(i));
+    append_bits(b, tail_alpha.value(i));
+  }
   return b;
 }
 

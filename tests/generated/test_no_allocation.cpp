@@ -231,7 +231,8 @@ TEST(NoAllocation, StepsAndQueriesOfBothWorlds) {
 }
 
 // World::reset allocates nothing (the lifting line's geometry does not change): 2,000 resets, each
-// with another turbulence seed and wake strength, and invalid sets among them.
+// with another turbulence seed, wake strength and wing incidence (set in the lifting line), and
+// invalid sets among them.
 TEST(NoAllocation, Resets) {
   refueling::World world;
   refueling::Parameters parameters;
@@ -241,6 +242,7 @@ TEST(NoAllocation, Resets) {
     for (int i = 0; i < 2000; ++i) {
       parameters.Turbulence.seed = static_cast<unsigned long>(i);
       parameters.TankerVortices.mass = 100000.0 + i;
+      parameters.ReceiverWing.incidence = 0.001 * (i % 50) - 0.02;
       parameters.Turbulence.sigma.x = i % 7 == 0 ? -1.0 : 1.0;
       world.reset(parameters, status);
       refused += status.is_ok() ? 0 : 1;

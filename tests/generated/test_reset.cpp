@@ -72,14 +72,16 @@ TEST(Reset, AParameterTakesEffect) {
 TEST(Reset, ParametersByIndexAreTheStructsFields) {
   // parameter_name/unit, set_parameter and get_parameter reach the same fields as the structs, in
   // describe's order; a seed takes whole numbers of 32 bits only.
-  ASSERT_EQ(refueling::parameter_count, 8);
+  ASSERT_EQ(refueling::parameter_count, 9);
   EXPECT_EQ(std::string(refueling::parameter_name(0)), "TankerVortices.mass");
   EXPECT_EQ(std::string(refueling::parameter_unit(0)), "kg");
   EXPECT_EQ(std::string(refueling::parameter_name(4)), "Turbulence.sigma.z");
   EXPECT_EQ(std::string(refueling::parameter_name(7)), "ReceiverAero.density");
-  EXPECT_TRUE(refueling::parameter_name(8) == 0);
+  EXPECT_EQ(std::string(refueling::parameter_name(8)), "ReceiverWing.incidence");
+  EXPECT_EQ(std::string(refueling::parameter_unit(8)), "rad");
+  EXPECT_TRUE(refueling::parameter_name(9) == 0);
   EXPECT_TRUE(refueling::parameter_name(-1) == 0);
-  EXPECT_TRUE(refueling::parameter_unit(8) == 0);
+  EXPECT_TRUE(refueling::parameter_unit(9) == 0);
   refueling::Parameters p;
   ASSERT_TRUE(refueling::set_parameter(p, 0, 150000.0));
   ASSERT_TRUE(refueling::set_parameter(p, 4, 0.25));
@@ -93,9 +95,11 @@ TEST(Reset, ParametersByIndexAreTheStructsFields) {
   EXPECT_FALSE(refueling::set_parameter(p, 1, -1.0));
   EXPECT_FALSE(refueling::set_parameter(p, 1, 4294967296.0));
   EXPECT_FALSE(refueling::set_parameter(p, 1, std::nan("")));
-  EXPECT_FALSE(refueling::set_parameter(p, 8, 1.0));
+  ASSERT_TRUE(refueling::set_parameter(p, 8, 0.01));
+  EXPECT_EQ(p.ReceiverWing.incidence, 0.01);
+  EXPECT_FALSE(refueling::set_parameter(p, 9, 1.0));
   EXPECT_EQ(p.Turbulence.seed, 4294967295ul);
-  EXPECT_EQ(refueling::get_parameter(p, 8), 0.0);
+  EXPECT_EQ(refueling::get_parameter(p, 9), 0.0);
   const refueling::Parameters defaults;
   for (int i = 0; i < refueling::parameter_count; ++i) {
     refueling::Parameters q;
@@ -118,6 +122,91 @@ TEST(Reset, AnInvalidParameterIsRefusedAndTheWorldKept) {
   EXPECT_EQ(std::string(status.field()), "sigma.y");
   EXPECT_EQ(world.parameters().Turbulence.seed, 7ul);
   EXPECT_TRUE(run(world, 0x5eed0025ULL, 20) == run(untouched, 0x5eed0025ULL, 20));
+}
+
+// The wing's incidence (issue 14: a surface's constants that are no geometry may be parameters).
+// Calm air (a vortex pair without mass, no turbulence, no gust, a bow wave at zero airspeed): the
+// flow at each strip is the body's motion alone. The world reset with incidence d then circulates
+// as a lifting line built here from the file's sections with every twist of the wing raised by d
+// (the tail, on the same lifting line, feels the wing's new downwash); reset to the defaults, it is
+// a new world again, bit for bit.
+const double kDeg = 3.14159265358979323846 / 180.0;
+
+TEST(Reset, TheWingsIncidenceIsItsTwistRaised) {
+  refueling::Parameters calm;
+  calm.TankerVortices.mass = 0.0;
+  calm.Turbulence.sigma.x = calm.Turbulence.sigma.y = calm.Turbulence.sigma.z = 0.0;
+  calm.VerticalGust.design_velocity = 0.0;
+  ref::RefuelingSampler sampler(0x5eed0027ULL);
+  refueling::Inputs inputs = ref::inputs_of(sampler.next());
+  inputs.ReceiverBowWave.airspeed = 0.0;
+  const worldc::Vec3 velocity(190.0, 2.0, 9.0), rate(0.05, -0.02, 0.03);  // body axes, rel. ECEF
+  inputs.ReceiverBody.velocity = worldc::cartesian(velocity.x(), velocity.y(), velocity.z());
+  inputs.ReceiverBody.angular_velocity = worldc::cartesian(rate.x(), rate.y(), rate.z());
+  for (double d : {0.0, 1.5 * kDeg, -4.0 * kDeg}) {
+    refueling::World world;
+    refueling::Parameters p = calm;
+    p.ReceiverWing.incidence = d;
+    worldc::Status status;
+    world.reset(p, status);
+    ASSERT_TRUE(status.is_ok());
+    const refueling::View& view = world.synchronize(inputs, status);
+    ASSERT_TRUE(status.is_ok());
+    const worldc::aero::Section wing[] = {{{-1.0, -5.0, -0.2}, 1.2, -2.0 * kDeg + d},
+                                          {{-0.3, 0.0, 0.0}, 3.0, d},
+                                          {{-1.0, 5.0, -0.2}, 1.2, -2.0 * kDeg + d}};
+    const worldc::aero::Section tail[] = {{{-7.0, -2.4, -0.6}, 1.0, 0.0},
+                                          {{-6.5, 0.0, -0.6}, 1.6, 0.0},
+                                          {{-7.0, 2.4, -0.6}, 1.0, 0.0}};
+    const worldc::aero::SurfaceSpec surfaces[] = {
+        {wing, 3, 40, worldc::aero::cosine, 5.7, -2.0 * kDeg, 0.0},
+        {tail, 3, 20, worldc::aero::cosine, 5.0, 0.0, 0.0}};
+    worldc::aero::LiftingLine line(surfaces, 2, worldc::aero::fixed_wake);
+    const std::vector<worldc::Vec3> still(line.size(), worldc::Vec3::Zero());
+    line.step(still.data(), worldc::Twist(rate, velocity), 0.55);
+    const refueling::wing_circulation_type w = view.wing_circulation();
+    const refueling::tail_circulation_type t = view.tail_circulation();
+    const double peak = line.full().circulation.cwiseAbs().maxCoeff();
+    ASSERT_GT(peak, 10.0);
+    const Eigen::VectorXd& gamma = line.full().circulation;
+    for (std::size_t i = 0; i < 40; ++i)
+      EXPECT_NEAR(w.value(i), gamma(static_cast<Eigen::Index>(i)), 1e-12 * peak) << d << " " << i;
+    for (std::size_t i = 0; i < 20; ++i)
+      EXPECT_NEAR(t.value(i), gamma(static_cast<Eigen::Index>(40 + i)), 1e-12 * peak) << d << i;
+    EXPECT_NEAR(view.receiver_delta().force().norm(), 0.0, 1e-9 * line.full().wrench.force.norm());
+  }
+  refueling::World world, fresh, other;
+  refueling::Parameters p;
+  p.ReceiverWing.incidence = 3.0 * kDeg;
+  worldc::Status status;
+  world.reset(p, status);
+  ASSERT_TRUE(status.is_ok());
+  EXPECT_FALSE(run(world, 0x5eed0028ULL, 10) == run(other, 0x5eed0028ULL, 10));
+  world.reset(refueling::Parameters(), status);
+  ASSERT_TRUE(status.is_ok());
+  EXPECT_TRUE(run(world, 0x5eed0029ULL, 20) == run(fresh, 0x5eed0029ULL, 20));
+}
+
+TEST(Reset, AnIncidenceOutsideItsDomainIsRefusedAndTheWorldKept) {
+  refueling::World world, untouched;
+  run(world, 0x5eed002aULL, 10);
+  run(untouched, 0x5eed002aULL, 10);
+  refueling::Parameters bad;
+  bad.ReceiverWing.incidence = 91.0 * kDeg;
+  bad.TankerVortices.mass = 1.0;
+  worldc::Status status;
+  world.reset(bad, status);
+  ASSERT_FALSE(status.is_ok());
+  EXPECT_EQ(status.code(), worldc::Status::out_of_domain);
+  EXPECT_EQ(std::string(status.element()), "ReceiverWing");
+  EXPECT_EQ(std::string(status.field()), "incidence");
+  EXPECT_EQ(std::string(status.domain()), "[-pi/2, pi/2] rad");
+  bad.ReceiverWing.incidence = std::nan("");
+  world.reset(bad, status);
+  EXPECT_EQ(status.code(), worldc::Status::not_finite);
+  EXPECT_EQ(world.parameters().ReceiverWing.incidence, 0.0);
+  EXPECT_EQ(world.parameters().TankerVortices.mass, 120000.0);
+  EXPECT_TRUE(run(world, 0x5eed002bULL, 20) == run(untouched, 0x5eed002bULL, 20));
 }
 
 // The turbulence at the probe over a long steady flight: one-point Dryden turbulence, so its squared
