@@ -79,10 +79,13 @@ failed=""
 if $quick; then
   # Leaves out the compiler tests that run a C++ compiler (marked `compiles`, tests/compiler/conftest.py).
   at "compiler tests that compile no C++ (pytest), while the C++ tests build"
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler tests/campaign || failed="$failed pytest"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
 else
   at "compiler tests (pytest), while the C++ tests build and the rest of the packages installs"
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/compiler tests/campaign || failed="$failed pytest"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/compiler || failed="$failed pytest"
+  # A run of its own: its conftest is not the compiler tests' (both are imported as `conftest`).
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
   at "fuzz sample (docs/reliability.md)"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/fuzz || failed="$failed fuzz"
 fi
