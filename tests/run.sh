@@ -23,13 +23,11 @@ esac
 jobs=$(nproc 2>/dev/null || echo 2)
 start=$(date +%s)
 at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: docs/test-time.md
-# Packages in two steps: what the C++ build and pytest need, then the rest while they run.
-$quick || .ci/setup-debian --tests-first
-
 mkdir -p build
 log=build/sanitize.log
 outside_log=build/outside.log
 packages_log=build/packages.log
+first_log=build/packages-first.log
 # Written when the rest of the packages is present (with apt's exit status) and when the C++ build is
 # done (with its status).
 packages=build/.packages-status
@@ -43,6 +41,25 @@ wait_for() {
   [ -e "$1" ] && return "$(cat "$1")"
   return 1
 }
+# Packages in three steps: what the compiler tests that compile no C++ need, then (while those run: apt
+# keeps one core busy) what the C++ build and the other compiler tests need, then the rest while they run.
+failed=""
+if ! $quick; then
+  .ci/setup-debian --tests-python
+  first=build/.packages-first-status
+  rm -f "$first"
+  (status=0; .ci/setup-debian --tests-first --no-update >"$first_log" 2>&1 || status=$?; put "$status" "$first") &
+  first_installer=$!
+  at "compiler tests that compile no C++ (pytest), while the C++ build's packages install"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
+  # A run of its own: its conftest is not the compiler tests' (both are imported as `conftest`).
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
+  if ! wait_for "$first" "$first_installer"; then
+    cat "$first_log" 2>/dev/null || true
+    echo "tests/run.sh: the packages of the C++ build could not be installed" >&2
+    exit 1
+  fi
+fi
 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Release -DWORLDC_SANITIZE=address,undefined \
   -DCMAKE_CXX_FLAGS_RELEASE=-Og >"$log" 2>&1 || { cat "$log"; exit 1; }
 if $quick; then
@@ -75,17 +92,14 @@ if ! $quick; then
   outside=$!
 fi
 
-failed=""
 if $quick; then
   # Leaves out the compiler tests that run a C++ compiler (marked `compiles`, tests/compiler/conftest.py).
   at "compiler tests that compile no C++ (pytest), while the C++ tests build"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
 else
-  at "compiler tests (pytest), while the C++ tests build and the rest of the packages installs"
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/compiler || failed="$failed pytest"
-  # A run of its own: its conftest is not the compiler tests' (both are imported as `conftest`).
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
+  at "compiler tests that compile C++ (pytest), while the C++ tests build and the rest of the packages installs"
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider -m compiles tests/compiler || failed="$failed pytest"
   at "fuzz sample (docs/reliability.md)"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/fuzz || failed="$failed fuzz"
 fi

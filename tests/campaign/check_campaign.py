@@ -5,12 +5,11 @@
 1. The campaign command flies 24 approaches on two workers. After a few records, one worker is
    killed (SIGKILL): the scheduler gives its task to a new worker. After some more, the whole
    command is killed with its process group (SIGKILL, as a lost session would).
-2. The same command resumes: it flies only what is missing, and at the end every approach is in
-   results.jsonl exactly once, with the values the campaign draws for it, and summary.txt and the
-   plots are written.
+2. The same command resumes, on a running cluster (`--scheduler ADDRESS`: started here, its workers
+   cannot import the campaign package, which goes to them by value): it flies only what is missing,
+   and at the end every approach is in results.jsonl exactly once, with the values the campaign draws
+   for it, and summary.txt and the plots are written.
 3. Three approaches flown alone (`refueling_sim --summary-only`) give the campaign's records.
-4. `--scheduler ADDRESS`: two approaches on a cluster started here, whose workers cannot import the
-   campaign package (it goes to them by value).
 Exit status 0 when every check passed.
 """
 
@@ -102,8 +101,13 @@ def kill_and_resume(simulator: str, tmp: Path) -> None:
         first.communicate()
     kept = len(lines(results))
     check(0 < kept < 24, f"killed mid-campaign: {kept} of 24 approaches kept")
-    resumed = subprocess.run(args, capture_output=True, text=True, timeout=180)
-    check(resumed.returncode == 0, f"the same command resumes: exit {resumed.returncode} {resumed.stderr[-600:]}")
+    from distributed import LocalCluster
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                      silence_logs=logging.ERROR) as cluster:
+        again = [a for a in args if a not in ("--workers", "2")] + ["--scheduler", cluster.scheduler_address]
+        resumed = subprocess.run(again, capture_output=True, text=True, timeout=180)
+    check(resumed.returncode == 0, f"the same command resumes on a running cluster: exit {resumed.returncode} "
+          f"{resumed.stderr[-600:]}")
     check(f"{kept} already in" in resumed.stderr or "cut short" in resumed.stderr,
           f"it flies only what is missing ({resumed.stderr.splitlines()[:2]})")
     records = [json.loads(line) for line in lines(results)]
@@ -130,28 +134,12 @@ def kill_and_resume(simulator: str, tmp: Path) -> None:
         check(alone.returncode == 0 and same, f"approach {r['approach']} alone gives its record")
 
 
-def on_a_running_cluster(simulator: str, tmp: Path) -> None:
-    from distributed import LocalCluster
-
-    campaign = tmp / "tiny.campaign"
-    campaign.write_text(CAMPAIGN.replace("approaches = 24", "approaches = 2").replace("grid 180 205", "uniform 180 205"))
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as cluster:
-        done = subprocess.run([*COMMAND, str(campaign), "--simulator", simulator, "--output", str(tmp / "tiny"),
-                               "--scheduler", cluster.scheduler_address, "--no-progress"],
-                              capture_output=True, text=True, timeout=120)
-    records = lines(tmp / "tiny" / "results.jsonl")
-    check(done.returncode == 0 and len(records) == 2, f"--scheduler: 2 approaches on a running cluster "
-          f"({done.returncode}, {len(records)}) {done.stderr[-400:]}")
-
-
 def main(argv: list[str]) -> int:
     if len(argv) != 1:
         print(__doc__, file=sys.stderr)
         return 2
     with tempfile.TemporaryDirectory(prefix="campaign_") as tmp:
         kill_and_resume(argv[0], Path(tmp))
-        on_a_running_cluster(argv[0], Path(tmp))
     print(f"{len(failures)} failure(s)" if failures else "all checks passed")
     return 1 if failures else 0
 

@@ -135,7 +135,7 @@ def _accepted(name: str) -> bool:
 def test_names_near_the_boundary_compile_with_gcc_and_clang(tmp_path):
     """Every accepted name next to a macro, and every identifier of the generated examples, used as a
     frame name (with an input, so that it names an Inputs member and struct) in one world and as a query
-    name in another, builds, and compiles with g++ and clang++ under -std=c++98 and -std=gnu++98."""
+    name in another, builds, and compiles with g++ and clang++ under -std=gnu++98 (_compile_failures)."""
     names = _near_names()
     assert len(names) > 200 and "Edom" in names and "edom" in names
     frames = ["world near_frames", "", "frame Base : RootFrame"]
@@ -224,7 +224,7 @@ def _near_world_names() -> list[str]:
 @pytest.mark.compiles
 def test_world_names_near_the_global_names_compile_with_gcc_and_clang(tmp_path):
     """Accepted world names next to global ones (`Sin`, `sin1`, `file`, `Split`) build; their sources, with
-    the driver of `worldc run`, compile with g++ and clang++ under -std=c++98 and -std=gnu++98."""
+    the driver of `worldc run`, compile with g++ and clang++ under -std=gnu++98 (_compile_failures)."""
     from compiler import emit, pipeline
     names = _near_world_names()
     assert {"Sin", "sin1", "file", "Split"} <= set(names) and len(names) > 50
@@ -313,8 +313,11 @@ def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_pat
     assert not failures, "\n".join(failures)
 
 
-def _compile_failures(unit: Path, standards=("c++98", "gnu++98")) -> list[str]:
-    """The strict syntax checks of `unit` by g++ and clang++ under each standard that fail, with their errors."""
+def _compile_failures(unit: Path, standards=("gnu++98",)) -> list[str]:
+    """The strict syntax checks of `unit` by g++ and clang++ under each standard that fail, with their errors.
+    gnu++98 by default: its predefined macros (`linux`, `unix`) and keywords (`typeof`) are -std=c++98's
+    and more, and both define _GNU_SOURCE, so the headers declare the same names: a name that compiles
+    under gnu++98 compiles under c++98 (the generated code's own C++98 checks are test_generated's)."""
     failures = []
     for compiler in ("g++", "clang++"):
         for standard in standards:
