@@ -41,21 +41,27 @@ wait_for() {
   [ -e "$1" ] && return "$(cat "$1")"
   return 1
 }
-# Packages in three steps: what the compiler tests that compile no C++ need, then (while those run: apt
-# keeps one core busy) what the C++ build and the other compiler tests need, then the rest while they run.
+# Packages in three steps: what the compiler tests that compile no C++ need; then what the C++ build
+# and the other compiler tests need (apt keeps one core busy: those tests run beside it, in the
+# background, their output in build/pytest-nocompile.log, shown at its end); then the rest while the
+# build and the compiling tests run.
 failed=""
+nocompile_log=build/pytest-nocompile.log
+nocompiled=build/.pytest-nocompile-status
+rm -f "$nocompiled"
 if ! $quick; then
   .ci/setup-debian --tests-python
-  first=build/.packages-first-status
-  rm -f "$first"
-  (status=0; .ci/setup-debian --tests-first --no-update >"$first_log" 2>&1 || status=$?; put "$status" "$first") &
-  first_installer=$!
-  at "compiler tests that compile no C++ (pytest), while the C++ build's packages install"
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
-  # A run of its own: its conftest is not the compiler tests' (both are imported as `conftest`).
-  /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
-  if ! wait_for "$first" "$first_installer"; then
-    cat "$first_log" 2>/dev/null || true
+  at "compiler tests that compile no C++ (pytest, in the background), while the C++ build's packages install"
+  (
+    status=0
+    /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler >"$nocompile_log" 2>&1 || status=1
+    # A run of its own: its conftest is not the compiler tests' (both are imported as `conftest`).
+    /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign >>"$nocompile_log" 2>&1 || status=1
+    put "$status" "$nocompiled"
+  ) &
+  nocompile=$!
+  if ! .ci/setup-debian --tests-first --no-update >"$first_log" 2>&1; then
+    cat "$first_log"
     echo "tests/run.sh: the packages of the C++ build could not be installed" >&2
     exit 1
   fi
@@ -70,13 +76,18 @@ else
   installer=$!
 fi
 # The build runs at low priority in the background while pytest, which keeps one core busy, runs in
-# the foreground; its output goes to the log, shown if it fails. Beside them, once every package is
-# present and at the lowest priority (the last tests wait for the build, not for these): the tests
-# that need neither the build nor pytest (the outside project of tests/cmake, built from scratch three
-# times, and the other processors of tests/cross).
+# the foreground; its output goes to the log, shown if it fails. It builds the refueling simulation
+# first. Beside them, once every package is present and at the lowest priority (the last tests wait for
+# the build, not for these): the tests that need neither the build nor pytest (the outside project of
+# tests/cmake, built from scratch three times, and the other processors of tests/cross), then, once the
+# simulation is built, the campaign (tests/campaign, mostly waiting for its cluster and its kills).
+simulation=build/.simulation-status
+rm -f "$simulation"
 at "the C++ tests build in the background"
 (
   status=0
+  nice -n 10 cmake --build build/sanitize -j "$jobs" --target refueling_sim >>"$log" 2>&1 || status=1
+  put "$status" "$simulation"
   nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=1
   put "$status" "$built"
   at "C++ build done" >>"$log"
@@ -87,7 +98,10 @@ if ! $quick; then
     wait_for "$packages" "$installer" || exit 1
     at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
     nice -n 19 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
-    at "outside-project and other-processor tests done" >>"$outside_log"
+    wait_for "$simulation" "$lane" || exit 1
+    at "campaign tests (ctest -L campaign)" >>"$outside_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L campaign >>"$outside_log" 2>&1 || exit 1
+    at "outside-project, other-processor and campaign tests done" >>"$outside_log"
   ) &
   outside=$!
 fi
@@ -98,6 +112,8 @@ if $quick; then
   /usr/bin/python3 -m pytest -q -p no:cacheprovider -m "not compiles" tests/compiler || failed="$failed pytest"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign || failed="$failed pytest-campaign"
 else
+  wait_for "$nocompiled" "$nocompile" || failed="$failed pytest"
+  cat "$nocompile_log" 2>/dev/null || true
   at "compiler tests that compile C++ (pytest), while the C++ tests build and the rest of the packages installs"
   /usr/bin/python3 -m pytest -q -p no:cacheprovider -m compiles tests/compiler || failed="$failed pytest"
   at "fuzz sample (docs/reliability.md)"
@@ -110,18 +126,20 @@ if ! wait_for "$packages" "$installer"; then
   failed="$failed packages"
 elif wait_for "$built" "$lane"; then
   tail -n 1 "$log"
-  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "fresh-build|cross" || failed="$failed ctest"
+  # The campaign's test ran beside the build, but for --quick, which runs it here.
+  if $quick; then excluded="fresh-build|cross"; else excluded="fresh-build|cross|campaign"; fi
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "$excluded" || failed="$failed ctest"
 else
   tail -n 60 "$log"
   failed="$failed C++-build"
 fi
 if ! $quick; then
-  at "waiting for the outside-project and other-processor tests"
+  at "waiting for the outside-project, other-processor and campaign tests"
   if wait "$outside"; then
     grep -E "^== |Test +#|tests passed" "$outside_log" || true
   else
     cat "$outside_log" 2>/dev/null || true
-    failed="$failed outside-project-or-cross"
+    failed="$failed outside-project-cross-or-campaign"
   fi
 fi
 at "done"
