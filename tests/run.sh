@@ -26,6 +26,7 @@ at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: d
 mkdir -p build
 log=build/sanitize.log
 outside_log=build/outside.log
+campaign_log=build/campaign.log
 packages_log=build/packages.log
 first_log=build/packages-first.log
 # Written when the rest of the packages is present (with apt's exit status) and when the C++ build is
@@ -79,7 +80,7 @@ fi
 # the foreground; its output goes to the log, shown if it fails. It builds the refueling simulation
 # first. Beside them, once every package is present and at the lowest priority (the last tests wait for
 # the build, not for these): the tests that need neither the build nor pytest (the outside project of
-# tests/cmake, built from scratch three times, and the other processors of tests/cross), then, once the
+# tests/cmake, built from scratch three times, and the other processors of tests/cross), and, once the
 # simulation is built, the campaign (tests/campaign, mostly waiting for its cluster and its kills).
 simulation=build/.simulation-status
 rm -f "$simulation"
@@ -98,12 +99,17 @@ if ! $quick; then
     wait_for "$packages" "$installer" || exit 1
     at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
     nice -n 19 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
-    wait_for "$simulation" "$lane" || exit 1
-    at "campaign tests (ctest -L campaign)" >>"$outside_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L campaign >>"$outside_log" 2>&1 || exit 1
-    at "outside-project, other-processor and campaign tests done" >>"$outside_log"
+    at "outside-project and other-processor tests done" >>"$outside_log"
   ) &
   outside=$!
+  (
+    wait_for "$packages" "$installer" || exit 1
+    wait_for "$simulation" "$lane" || exit 1
+    at "campaign tests (ctest -L campaign)" >"$campaign_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L campaign >>"$campaign_log" 2>&1 || exit 1
+    at "campaign tests done" >>"$campaign_log"
+  ) &
+  campaign=$!
 fi
 
 if $quick; then
@@ -139,7 +145,13 @@ if ! $quick; then
     grep -E "^== |Test +#|tests passed" "$outside_log" || true
   else
     cat "$outside_log" 2>/dev/null || true
-    failed="$failed outside-project-cross-or-campaign"
+    failed="$failed outside-project-or-cross"
+  fi
+  if wait "$campaign"; then
+    grep -E "^== |Test +#|tests passed" "$campaign_log" || true
+  else
+    cat "$campaign_log" 2>/dev/null || true
+    failed="$failed campaign"
   fi
 fi
 at "done"
