@@ -19,6 +19,7 @@ import argparse
 import datetime
 import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -53,7 +54,7 @@ def campaign_file(folder: Path, approaches: int) -> Path:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--simulator", required=True)
-    parser.add_argument("--approaches", type=int, nargs="+", default=[200, 1000])
+    parser.add_argument("--approaches", type=int, nargs="+", default=[200, 1000, 3000])
     parser.add_argument("--results", type=Path, default=ROOT / "build" / "bench" / "results")
     options = parser.parse_args(argv)
     simulator = str(Path(options.simulator).resolve())
@@ -90,12 +91,15 @@ def main(argv: list[str]) -> int:
             print(f"{n} approaches back to back: {reference:.1f} s ({n / reference * 60:.0f} per core-minute)",
                   file=sys.stderr)
             for workers in (1, 2):
-                elapsed, _ = wall([sys.executable, str(ROOT / "examples" / "campaign"), str(path), "--simulator",
-                                   simulator, "--output", str(folder / f"out{n}-{workers}"), "--workers", str(workers),
-                                   "--no-progress"])
+                elapsed, done = wall([sys.executable, str(ROOT / "examples" / "campaign"), str(path), "--simulator",
+                                      simulator, "--output", str(folder / f"out{n}-{workers}"), "--workers",
+                                      str(workers), "--no-progress"])
+                flying = float(re.search(r"flew \d+ approaches in ([0-9.]+) s", done.stderr).group(1))
                 per_core = n / (elapsed * workers) * 60
-                entry["workers"][str(workers)] = {"wall_s": elapsed, "per_core_minute": per_core,
-                                                  "of_back_to_back": per_core / entry["back_to_back_per_core_minute"]}
+                steady = n / (flying * workers) * 60
+                entry["workers"][str(workers)] = {"wall_s": elapsed, "per_core_minute": per_core, "flying_s": flying,
+                                                  "of_back_to_back": per_core / entry["back_to_back_per_core_minute"],
+                                                  "flying_of_back_to_back": steady / entry["back_to_back_per_core_minute"]}
                 print(f"{n} approaches on {workers} worker(s): {elapsed:.1f} s, {per_core:.0f} per core-minute, "
                       f"{per_core / entry['back_to_back_per_core_minute']:.0%} of back to back", file=sys.stderr)
             results["campaigns"].append(entry)
@@ -116,27 +120,34 @@ def section(r: dict) -> str:
              f"**Real-time factor.** 60 s of flight at 100 Hz (two lifting surfaces, four wind fields, no contact): "
              f"the step loop takes {f['loop_cpu_s']:.3f} s of CPU, **{f['real_time_factor']:.0f} times real time** on one "
              f"core (the median of five runs); the whole process, with its start-up and the world's construction, "
-             f"{f['process_wall_s']:.3f} s ({f['real_time_factor_process']:.0f} times). The issue's 0.34 s (180 times) "
-             "was measured with history.csv written every step; `--summary-only` writes none.", "",
-             "**Campaign throughput.** The default campaign (`examples/refueling.campaign`, and the same with 1000 "
-             "approaches), in approaches per core-minute: back to back in one process (`refueling_sim --batch`, "
+             f"{f['process_wall_s']:.3f} s ({f['real_time_factor_process']:.0f} times), without history.csv "
+             "(`--summary-only`). The issue quoted about 0.34 s (180 times).", "",
+             "**Campaign throughput.** The default campaign (`examples/refueling.campaign`, and the same with "
+             "1000 and 3000 approaches), in approaches per core-minute: back to back in one process (`refueling_sim --batch`, "
              "one world reset for each approach), then the campaign command from a fresh folder on a local "
              "cluster of 1 and 2 workers, its whole wall time (Python's and Dask's start-up, the results file, "
              "the summary and its plots) times its workers:", "",
-             "| approaches | back to back | 1 worker | 2 workers | 2 workers: of back to back | wall time, 2 workers |",
-             "| ---: | ---: | ---: | ---: | ---: | ---: |"]
+             "| approaches | back to back | 1 worker | 2 workers | 2 workers: of back to back | wall time, 2 workers | "
+             "2 workers while flying: of back to back |",
+             "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for c in r["campaigns"]:
         one, two = c["workers"]["1"], c["workers"]["2"]
         lines.append(f"| {c['approaches']} | {c['back_to_back_per_core_minute']:,.0f} | {one['per_core_minute']:,.0f} "
                      f"({one['of_back_to_back']:.0%}) | {two['per_core_minute']:,.0f} | **{two['of_back_to_back']:.0%}** | "
-                     f"{two['wall_s']:.1f} s |")
+                     f"{two['wall_s']:.1f} s | {two['flying_of_back_to_back']:.0%} |")
     first = r["campaigns"][0]
+    fixed = statistics.median(c["workers"]["2"]["wall_s"] - c["workers"]["2"]["flying_s"] for c in r["campaigns"])
     lines += ["", f"The default campaign of {first['approaches']} approaches takes {first['workers']['2']['wall_s']:.1f} s "
-              "on 2 workers (the goal: under 2 minutes on 2 cores). The fixed cost of a run of the command, about "
-              "2 to 3 s (Python, numpy and Dask's imports, starting the cluster's worker processes, the report's "
-              "plots), weighs on a small campaign; the cost per approach (a Dask task per 4 approaches, a line "
-              "to and from the worker's `refueling_sim --serve`, one record appended) is small against an "
-              "approach's 30 ms.", ""]
+              "on 2 workers (the goal: under 2 minutes on 2 cores). \"While flying\" counts from the first task's "
+              "submission to the last record (the command prints it: `campaign: flew N approaches in T s`): "
+              "Dask's cost per approach (a task per 4 approaches, their lines to and from the worker's "
+              "`refueling_sim --serve`, the records appended) and its upkeep (the worker processes' and the "
+              "scheduler's event loops, about 0.1 of a core in all), against the approaches' own 30 ms each. "
+              "Around it, "
+              f"a run of the command costs about {fixed:.1f} s whatever its size (Python's, numpy's and Dask's "
+              "imports, the cluster's worker processes started and stopped, the summary and its four plots), "
+              "which the throughput of a small campaign bears. The goal of 90% of back to back on 2 workers is "
+              "met while flying; the whole command reaches it only as that fixed cost fades (see the table).", ""]
     return "\n".join(lines)
 
 

@@ -63,9 +63,12 @@ def main(argv: list[str]) -> int:
     missing: list[int] = []
     if todo and not options.summarize:
         try:
-            missing = run.fly(todo, results, records, campaign.approaches, binary, simulator.options(base),
-                              options.workers or run.cores(), options.scheduler, not options.no_progress,
-                              options.chunk)
+            missing, flying = run.fly(todo, results, records, campaign.approaches, binary, simulator.options(base),
+                                      options.workers or run.cores(), options.scheduler, not options.no_progress,
+                                      options.chunk)
+            flown = len(todo) - len(missing)
+            print(f"campaign: flew {flown} approaches in {flying:.2f} s ({flown / flying:.1f} per second)",
+                  file=sys.stderr)
         except KeyboardInterrupt:
             print(f"campaign: interrupted with {len(records)} of {campaign.approaches} approaches in {folder}: "
                   "the same command resumes", file=sys.stderr)

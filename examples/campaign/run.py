@@ -14,6 +14,7 @@ from __future__ import annotations
 import logging
 import os
 import sys
+import time
 import uuid
 
 from . import simulator as sim
@@ -29,15 +30,22 @@ def cores() -> int:
 
 def fly(todo: dict[int, tuple[tuple[str, str], ...]], store: Store, records: dict[int, dict], total: int,
         simulator: str, arguments: list[str], workers: int, scheduler: str | None, progress: bool,
-        chunk: int = 4) -> list[int]:
+        chunk: int = 4) -> tuple[list[int], float]:
     """Flies the approaches of todo, appending each record to store and records; returns the
-    approaches that could not be flown. Raises KeyboardInterrupt after closing the cluster."""
+    approaches that could not be flown, and the seconds from the first task's submission to the last
+    record (the cluster's start and stop left out). Raises KeyboardInterrupt after closing the cluster."""
     import cloudpickle
+    import dask
     from distributed import Client, LocalCluster, as_completed
     from tqdm import tqdm
 
     cloudpickle.register_pickle_by_value(sim)  # workers elsewhere need only distributed and the binary
     logging.getLogger("distributed.diskutils").setLevel(logging.WARNING)  # a killed run's stale worker folders
+    # Dask's own upkeep, for tasks that wait for the simulation: its statistical profiler (every worker
+    # thread sampled every 10 ms) off, its event loops' health checks every 20 ms and its system
+    # monitor every 0.5 s less often: they took a few percent of a core per process, 5% of the cores.
+    dask.config.set({"distributed.worker.profile.enabled": False, "distributed.admin.tick.interval": "500ms",
+                     "distributed.admin.system-monitor.interval": "2s"})
     cluster = None
     if scheduler is None:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
@@ -50,6 +58,7 @@ def fly(todo: dict[int, tuple[tuple[str, str], ...]], store: Store, records: dic
                disable=not progress, mininterval=0.5, smoothing=0.05, dynamic_ncols=True)
     failed: list[int] = []
     try:
+        started = time.perf_counter()
         items = list(todo.items())
         tasks = [items[i:i + chunk] for i in range(0, len(items), chunk)]
         futures = {client.submit(sim.fly, simulator, arguments, task, key=f"approaches-{task[0][0]}-{run}",
@@ -66,9 +75,10 @@ def fly(todo: dict[int, tuple[tuple[str, str], ...]], store: Store, records: dic
                 store.append(record)
                 records[record["approach"]] = record
             bar.update(len(done))
+        flying = time.perf_counter() - started
     finally:
         bar.close()
         client.close()
         if cluster is not None:
             cluster.close()
-    return sorted(failed)
+    return sorted(failed), flying

@@ -111,18 +111,28 @@ class Server:
                                         stdout=subprocess.PIPE, text=True, bufsize=1)
         self.lock = threading.Lock()
 
-    def ask(self, line: str) -> list[str]:
+    def ask(self, lines: list[str]) -> list[list[str]]:
+        """The answers to lines, in order. Every line is written before the first answer is read, so
+        that the simulation flies them back to back (a pipe holds 64 KiB: a few hundred lines). Stops at
+        the first answer missing, if the simulation stops: fewer answers than lines."""
         with self.lock:
-            self.process.stdin.write(line + "\n")
-            self.process.stdin.flush()
-            lines = []
-            while True:
+            answers: list[list[str]] = []
+            try:
+                self.process.stdin.write("".join(line + "\n" for line in lines))
+                self.process.stdin.flush()
+            except OSError:
+                return answers
+            current: list[str] = []
+            while len(answers) < len(lines):
                 answer = self.process.stdout.readline()
                 if answer == "":
-                    raise SimulatorError(f"the simulation stopped (exit status {self.process.wait()})")
+                    return answers
                 if answer == "# end\n":
-                    return lines
-                lines.append(answer)
+                    answers.append(current)
+                    current = []
+                else:
+                    current.append(answer)
+            return answers
 
     def alive(self) -> bool:
         return self.process.poll() is None
@@ -130,19 +140,33 @@ class Server:
 
 def fly(simulator: str, arguments: list[str], approaches: list[tuple[int, tuple[tuple[str, str], ...]]]) -> list[dict]:
     """A worker's task: the records of a few approaches, from this worker's server (started if it
-    has none). A server that stops on an approach gives it an error record, and the next a new server."""
+    has none). If the server stops, a new one flies the approaches it left; an approach on which a
+    second server stops too gets an error record."""
     from distributed import get_worker  # on the worker only
 
-    servers = get_worker().__dict__.setdefault("worldc_campaign_servers", {})
+    return fly_with(get_worker().__dict__.setdefault("worldc_campaign_servers", {}), simulator, arguments, approaches)
+
+
+def fly_with(servers: dict, simulator: str, arguments: list[str],
+             approaches: list[tuple[int, tuple[tuple[str, str], ...]]]) -> list[dict]:
+    """fly with the servers of a worker (a dict it keeps)."""
     key = (simulator, tuple(arguments))
-    records = []
-    for approach, values in approaches:
+    records: list[dict] = []
+    left, tries = list(approaches), 0
+    while left:
         server = servers.get(key)
         if server is None or not server.alive():
             server = servers[key] = Server(simulator, arguments)
-        try:
-            records.append(record(approach, values, server.ask(" ".join(f"{name}={value}" for name, value in values))))
-        except SimulatorError as error:
+        answers = server.ask([" ".join(f"{name}={value}" for name, value in values) for _, values in left])
+        records += [record(k, values, lines) for (k, values), lines in zip(left, answers)]
+        tries = 0 if answers else tries + 1
+        left = left[len(answers):]
+        if left:
+            status = server.process.wait()
             servers.pop(key, None)
-            records.append({"approach": approach, "parameters": dict(values), "outcome": "error", "error": str(error)})
+            if tries == 2:  # two servers stopped on this approach: its own fault
+                k, values = left.pop(0)
+                records.append({"approach": k, "parameters": dict(values), "outcome": "error",
+                                "error": f"the simulation stopped on this approach (exit status {status})"})
+                tries = 0
     return records
