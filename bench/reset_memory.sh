@@ -38,6 +38,7 @@ with every leak kind an error ({datetime.date.today()}, this machine):
 
 The memory is flat because a reset allocates nothing. `NoAllocation.Resets`
 (tests/generated/test_no_allocation.cpp, in `tests/run.sh`) counts 0 heap calls over 2,000 resets,
-under LeakSanitizer.
+under LeakSanitizer, and `tests/compiler/test_parameters.py` runs these 10,000 resets natively and
+under memcheck in `tests/run.sh` too.
 """)
 EOF2
