@@ -26,7 +26,6 @@ at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: d
 mkdir -p build
 log=build/sanitize.log
 outside_log=build/outside.log
-campaign_log=build/campaign.log
 packages_log=build/packages.log
 first_log=build/packages-first.log
 # Written when the rest of the packages is present (with apt's exit status) and when the C++ build is
@@ -77,18 +76,12 @@ else
   installer=$!
 fi
 # The build runs at low priority in the background while pytest, which keeps one core busy, runs in
-# the foreground; its output goes to the log, shown if it fails. It builds the refueling simulation
-# first. Beside them, once every package is present and at the lowest priority (the last tests wait for
+# the foreground; its output goes to the log, shown if it fails. Beside them, once every package is present and at the lowest priority (the last tests wait for
 # the build, not for these): the tests that need neither the build nor pytest (the outside project of
-# tests/cmake, built from scratch three times, and the other processors of tests/cross), and, once the
-# simulation is built, the campaign (tests/campaign, mostly waiting for its cluster and its kills).
-simulation=build/.simulation-status
-rm -f "$simulation"
+# tests/cmake, built from scratch three times, and the other processors of tests/cross).
 at "the C++ tests build in the background"
 (
   status=0
-  nice -n 10 cmake --build build/sanitize -j "$jobs" --target refueling_sim >>"$log" 2>&1 || status=1
-  put "$status" "$simulation"
   nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=1
   put "$status" "$built"
   at "C++ build done" >>"$log"
@@ -102,14 +95,6 @@ if ! $quick; then
     at "outside-project and other-processor tests done" >>"$outside_log"
   ) &
   outside=$!
-  (
-    wait_for "$packages" "$installer" || exit 1
-    wait_for "$simulation" "$lane" || exit 1
-    at "campaign tests (ctest -L campaign)" >"$campaign_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L campaign >>"$campaign_log" 2>&1 || exit 1
-    at "campaign tests done" >>"$campaign_log"
-  ) &
-  campaign=$!
 fi
 
 if $quick; then
@@ -132,26 +117,18 @@ if ! wait_for "$packages" "$installer"; then
   failed="$failed packages"
 elif wait_for "$built" "$lane"; then
   tail -n 1 "$log"
-  # The campaign's test ran beside the build, but for --quick, which runs it here.
-  if $quick; then excluded="fresh-build|cross"; else excluded="fresh-build|cross|campaign"; fi
-  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "$excluded" || failed="$failed ctest"
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "fresh-build|cross" || failed="$failed ctest"
 else
   tail -n 60 "$log"
   failed="$failed C++-build"
 fi
 if ! $quick; then
-  at "waiting for the outside-project, other-processor and campaign tests"
+  at "waiting for the outside-project and other-processor tests"
   if wait "$outside"; then
     grep -E "^== |Test +#|tests passed" "$outside_log" || true
   else
     cat "$outside_log" 2>/dev/null || true
     failed="$failed outside-project-or-cross"
-  fi
-  if wait "$campaign"; then
-    grep -E "^== |Test +#|tests passed" "$campaign_log" || true
-  else
-    cat "$campaign_log" 2>/dev/null || true
-    failed="$failed campaign"
   fi
 fi
 at "done"

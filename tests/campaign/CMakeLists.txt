@@ -3,5 +3,5 @@
 # (check_campaign.py). The unit tests of the campaign package are pytest's (tests/run.sh).
 add_test(NAME campaign.kill_and_resume
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_campaign.py $<TARGET_FILE:sim_refueling>)
-# Label campaign: tests/run.sh runs it beside the build, once the simulation is built.
-set_tests_properties(campaign.kill_and_resume PROPERTIES TIMEOUT 240 LABELS campaign)
+# COST: ctest -j starts it first, and the short tests run beside it (it mostly waits for its cluster).
+set_tests_properties(campaign.kill_and_resume PROPERTIES TIMEOUT 240 LABELS campaign COST 1000)

@@ -101,7 +101,9 @@ def kill_and_resume(simulator: str, tmp: Path) -> None:
         first.communicate()
     kept = len(lines(results))
     check(0 < kept < 24, f"killed mid-campaign: {kept} of 24 approaches kept")
+    import dask
     from distributed import LocalCluster
+    dask.config.set({"distributed.worker.profile.enabled": False})  # as the campaign's own cluster
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster:
         again = [a for a in args if a not in ("--workers", "2")] + ["--scheduler", cluster.scheduler_address]
