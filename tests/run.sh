@@ -89,10 +89,16 @@ at "the C++ tests build in the background"
 lane=$!
 if ! $quick; then
   (
+    # The outside project needs only the C++ build's packages, present now; the other processors the
+    # armhf cross compiler and qemu-user of the last package step.
+    status=0
+    at "outside-project tests (ctest -L fresh-build)" >"$outside_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L fresh-build >>"$outside_log" 2>&1 || status=1
     wait_for "$packages" "$installer" || exit 1
-    at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
+    at "other-processor tests (ctest -L cross)" >>"$outside_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L cross >>"$outside_log" 2>&1 || status=1
     at "outside-project and other-processor tests done" >>"$outside_log"
+    exit "$status"
   ) &
   outside=$!
 fi
@@ -117,7 +123,8 @@ if ! wait_for "$packages" "$installer"; then
   failed="$failed packages"
 elif wait_for "$built" "$lane"; then
   tail -n 1 "$log"
-  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -LE "fresh-build|cross" || failed="$failed ctest"
+  # Twice the cores: some tests wait (the campaign for its cluster, the simulation tests for their runs).
+  ctest --test-dir build/sanitize --output-on-failure -j "$((jobs * 2))" -LE "fresh-build|cross" || failed="$failed ctest"
 else
   tail -n 60 "$log"
   failed="$failed C++-build"
