@@ -89,22 +89,10 @@ at "the C++ tests build in the background"
 lane=$!
 if ! $quick; then
   (
-    # The outside project needs only the C++ build's packages, present now; the other processors the
-    # armhf cross compiler and qemu-user of the last package step.
-    at "outside-project tests (ctest -L fresh-build)" >"$outside_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L fresh-build >"$outside_log.fresh" 2>&1 &
-    fresh=$!
-    status=0
-    if wait_for "$packages" "$installer"; then
-      at "other-processor tests (ctest -L cross)" >>"$outside_log"
-      nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L cross >>"$outside_log" 2>&1 || status=1
-    else
-      status=1
-    fi
-    wait "$fresh" || status=1
-    cat "$outside_log.fresh" >>"$outside_log"
+    wait_for "$packages" "$installer" || exit 1
+    at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
     at "outside-project and other-processor tests done" >>"$outside_log"
-    exit "$status"
   ) &
   outside=$!
 fi

@@ -187,14 +187,15 @@ def probe(compiler: str, standard: str, source: str, words: list[str], spaces: l
     return found
 
 
-def global_table(excluded: set[str]) -> dict[str, str]:
-    """{name: where it is declared at global scope}, e.g. {'sin': '<bits/mathcalls.h>', 'split': DRIVER}."""
+def global_table(excluded: set[str], configurations=None) -> dict[str, str]:
+    """{name: where it is declared at global scope}, e.g. {'sin': '<bits/mathcalls.h>', 'split': DRIVER}.
+    configurations: (compiler, standard) pairs to probe, by default probe_configurations()."""
     found: dict[str, str] = {}
     with tempfile.TemporaryDirectory() as folder:
         driver = write_driver(Path(folder))
         source = unit() + f'#include "{driver}"\n'
         words, spaces = _candidates(source, excluded | {PROBE_WORLD})
-        for compiler, standard in probe_configurations():
+        for compiler, standard in configurations or probe_configurations():
             for name, where in probe(compiler, standard, source, words, spaces, driver).items():
                 found.setdefault(name, where)
     return dict(sorted(found.items()))

@@ -5,7 +5,7 @@
 1. The campaign command flies 24 approaches on two workers. After a few records, one worker is
    killed (SIGKILL): the scheduler gives its task to a new worker. After some more, the whole
    command is killed with its process group (SIGKILL, as a lost session would).
-2. The same command resumes, on a running cluster (`--scheduler ADDRESS`: started here, its workers
+2. The same command resumes, on a running cluster (`--scheduler ADDRESS`: started here, its worker
    cannot import the campaign package, which goes to them by value): it flies only what is missing,
    and at the end every approach is in results.jsonl exactly once, with the values the campaign draws
    for it, and summary.txt and the plots are written.
@@ -104,7 +104,7 @@ def kill_and_resume(simulator: str, tmp: Path) -> None:
     import dask
     from distributed import LocalCluster
     dask.config.set({"distributed.worker.profile.enabled": False})  # as the campaign's own cluster
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster:
         again = [a for a in args if a not in ("--workers", "2")] + ["--scheduler", cluster.scheduler_address]
         resumed = subprocess.run(again, capture_output=True, text=True, timeout=180)

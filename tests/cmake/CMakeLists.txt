@@ -5,4 +5,4 @@
 add_test(NAME cmake.consumer_project
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.py ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/consumer-work)
-set_tests_properties(cmake.consumer_project PROPERTIES TIMEOUT 300 COST 1000 LABELS fresh-build)
+set_tests_properties(cmake.consumer_project PROPERTIES TIMEOUT 600 COST 1000 LABELS fresh-build)

@@ -172,7 +172,8 @@ def test_the_table_holds_every_global_name_of_the_real_headers():
     """The probe of the real compilers finds no global name that the committed table misses."""
     from compiler.naming import RESERVED_WORDS
     from compiler.resolve.reserved_names import GLOBALS
-    found = make_reserved_names.global_table(set(MACROS) | RESERVED_WORDS)
+    # gnu++98 only: its declarations are c++98's and more (both define _GNU_SOURCE; _compile_failures).
+    found = make_reserved_names.global_table(set(MACROS) | RESERVED_WORDS, [(c, "gnu++98") for c in ("g++", "clang++")])
     missing = sorted(set(found) - set(GLOBALS))
     assert not missing, f"compiler/resolve/reserved_names.py misses {missing[:20]}: run /usr/bin/python3 compiler/resolve/make_reserved_names.py"
     for name in GLOBAL_LISTED:
