@@ -26,15 +26,13 @@ at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: d
 mkdir -p build
 log=build/sanitize.log
 outside_log=build/outside.log
-campaign_log=build/campaign.log
 packages_log=build/packages.log
 first_log=build/packages-first.log
 # Written when the rest of the packages is present (with apt's exit status) and when the C++ build is
 # done (with its status).
 packages=build/.packages-status
 built=build/.build-status
-simulation=build/.simulation-status
-rm -f "$packages" "$built" "$simulation"
+rm -f "$packages" "$built"
 # put STATUS FILE: FILE holds STATUS, whole (written aside, then renamed), for wait_for.
 put() { echo "$1" >"$2.part" && mv "$2.part" "$2"; }
 # wait_for FILE PID: until FILE exists, or PID (its writer) is gone; then FILE's status, 1 without it.
@@ -84,8 +82,6 @@ fi
 at "the C++ tests build in the background"
 (
   status=0
-  nice -n 10 cmake --build build/sanitize -j "$jobs" --target refueling_sim >>"$log" 2>&1 || status=1
-  put "$status" "$simulation"
   nice -n 10 cmake --build build/sanitize -j "$jobs" >>"$log" 2>&1 || status=1
   put "$status" "$built"
   at "C++ build done" >>"$log"
@@ -99,16 +95,6 @@ if ! $quick; then
     at "outside-project and other-processor tests done" >>"$outside_log"
   ) &
   outside=$!
-  # The campaign's test as soon as the simulation is built and Dask installed, at the foreground's
-  # priority: it mostly waits (for its cluster, its kills), and starved at a low one it waited for minutes.
-  (
-    wait_for "$packages" "$installer" || exit 1
-    wait_for "$simulation" "$lane" || exit 1
-    at "campaign tests (ctest -L campaign)" >"$campaign_log"
-    ctest --test-dir build/sanitize --output-on-failure -L campaign >>"$campaign_log" 2>&1 || exit 1
-    at "campaign tests done" >>"$campaign_log"
-  ) &
-  campaign=$!
 fi
 
 if $quick; then
@@ -131,10 +117,8 @@ if ! wait_for "$packages" "$installer"; then
   failed="$failed packages"
 elif wait_for "$built" "$lane"; then
   tail -n 1 "$log"
-  # Twice the cores: some tests wait (the simulation tests for their runs). The campaign's test ran
-  # beside the build, but for --quick, which runs it here.
-  if $quick; then excluded="fresh-build|cross"; else excluded="fresh-build|cross|campaign"; fi
-  ctest --test-dir build/sanitize --output-on-failure -j "$((jobs * 2))" -LE "$excluded" || failed="$failed ctest"
+  # Twice the cores: some tests wait (the campaign for its cluster, the simulation tests for their runs).
+  ctest --test-dir build/sanitize --output-on-failure -j "$((jobs * 2))" -LE "fresh-build|cross" || failed="$failed ctest"
 else
   tail -n 60 "$log"
   failed="$failed C++-build"
@@ -146,12 +130,6 @@ if ! $quick; then
   else
     cat "$outside_log" 2>/dev/null || true
     failed="$failed outside-project-or-cross"
-  fi
-  if wait "$campaign"; then
-    grep -E "^== |Test +#|tests passed" "$campaign_log" || true
-  else
-    cat "$campaign_log" 2>/dev/null || true
-    failed="$failed campaign"
   fi
 fi
 at "done"
