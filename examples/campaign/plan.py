@@ -31,13 +31,13 @@ class CampaignError(Exception):
 
 @dataclass(frozen=True)
 class Distribution:
-    """One kind of `vary` line: how many arguments, their check, and one draw."""
+    """One kind of `vary` line: how many arguments, their check, and one draw as the text the
+    simulation is given (from the generator, the arguments and the arguments as written)."""
 
     usage: str
     arity: int  # 0: one or more
     check: Callable[[list[float]], str]  # '' when the arguments are fine, else the problem
-    draw: Callable[[np.random.Generator, list[float]], float] | None  # None: a grid
-    whole: bool = False  # draws whole numbers
+    draw: Callable[[np.random.Generator, list[float], tuple[str, ...]], str] | None  # None: a grid
 
 
 def _uniform_check(a: list[float]) -> str:
@@ -59,13 +59,15 @@ def _values_check(a: list[float]) -> str:
 
 
 # The distributions, by the word after `vary NAME =`. Uniform draws in [LOW, HIGH); integers in
-# LOW..HIGH, both included; a list's values are equally likely.
+# LOW..HIGH, both included; a list's values are equally likely, and given as written.
 DISTRIBUTIONS: dict[str, Distribution] = {
-    "uniform": Distribution("uniform LOW HIGH", 2, _uniform_check, lambda g, a: float(g.uniform(a[0], a[1]))),
-    "normal": Distribution("normal MEAN SD", 2, _normal_check, lambda g, a: float(g.normal(a[0], a[1]))),
+    "uniform": Distribution("uniform LOW HIGH", 2, _uniform_check,
+                            lambda g, a, texts: format_value(float(g.uniform(a[0], a[1])))),
+    "normal": Distribution("normal MEAN SD", 2, _normal_check,
+                           lambda g, a, texts: format_value(float(g.normal(a[0], a[1])))),
     "integers": Distribution("integers LOW HIGH", 2, _integers_check,
-                             lambda g, a: int(g.integers(int(a[0]), int(a[1]), endpoint=True)), whole=True),
-    "list": Distribution("list VALUE VALUE ...", 0, _values_check, lambda g, a: a[int(g.integers(len(a)))]),  # drawn by text
+                             lambda g, a, texts: str(int(g.integers(int(a[0]), int(a[1]), endpoint=True)))),
+    "list": Distribution("list VALUE VALUE ...", 0, _values_check, lambda g, a, texts: texts[int(g.integers(len(texts)))]),
     "grid": Distribution("grid VALUE VALUE ...", 0, _values_check, None),
 }
 
@@ -207,13 +209,9 @@ def approach_values(campaign: Campaign, k: int) -> tuple[tuple[str, str], ...]:
         digits[variable.name] = variable.texts[digit]
     values = []
     for variable in campaign.variables:
-        distribution = DISTRIBUTIONS[variable.distribution]
-        if distribution.draw is None:
-            values.append((variable.name, digits[variable.name]))
-        elif variable.distribution == "list":
-            values.append((variable.name, variable.texts[int(generator.integers(len(variable.texts)))]))
-        else:
-            values.append((variable.name, format_value(distribution.draw(generator, list(variable.arguments)))))
+        draw = DISTRIBUTIONS[variable.distribution].draw
+        text = digits[variable.name] if draw is None else draw(generator, list(variable.arguments), variable.texts)
+        values.append((variable.name, text))
     return tuple(values)
 
 
