@@ -35,6 +35,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -540,7 +541,8 @@ int fly_batch(const sim::Parameters& base, refueling::World& world)
         std::fprintf(stderr, "refueling_sim: error: %s: cannot be read\n", base.batch.c_str());
         return 2;
     }
-    std::vector<std::string> lines;
+    // Every line checked before the first flies: its parameters kept, and the line for the output.
+    std::vector<std::pair<std::string, sim::Parameters> > approaches;
     std::string line, error;
     for (int number = 1; std::getline(in, line); ++number) {
         sim::Parameters p = base;
@@ -549,15 +551,13 @@ int fly_batch(const sim::Parameters& base, refueling::World& world)
             return 2;
         }
         if (line.substr(0, line.find('#')).find_first_not_of(" \t\r") != std::string::npos) {
-            lines.push_back(line);
+            p.progress = 0.0;
+            approaches.push_back(std::make_pair(line, p));
         }
     }
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-        sim::Parameters p = base;
-        sim::apply_line(lines[k], p, error);
-        p.progress = 0.0;
-        std::printf("# approach %lu: %s\n", static_cast<unsigned long>(k + 1), lines[k].c_str());
-        const int result = fly(p, world, 0, 0, stdout, stderr);
+    for (std::size_t k = 0; k < approaches.size(); ++k) {
+        std::printf("# approach %lu: %s\n", static_cast<unsigned long>(k + 1), approaches[k].first.c_str());
+        const int result = fly(approaches[k].second, world, 0, 0, stdout, stderr);
         if (result != 0) {
             return result;
         }

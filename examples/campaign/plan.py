@@ -84,7 +84,6 @@ class Variable:
 @dataclass(frozen=True)
 class Campaign:
     path: Path
-    text: str  # the file as read
     approaches: int
     seed: int
     scenario: Path | None
@@ -178,7 +177,7 @@ def read(path: Path, keys: set[str]) -> Campaign:
         scenario = (path.parent / settings["scenario"][0]).resolve()
         if not scenario.is_file():
             raise fail(settings["scenario"][1], f"the scenario file {scenario} does not exist")
-    campaign = Campaign(path, text, approaches, seed, scenario, tuple(fixed), tuple(variables))
+    campaign = Campaign(path, approaches, seed, scenario, tuple(fixed), tuple(variables))
     if approaches % campaign.cells:
         raise fail(settings["approaches"][1], f"{approaches} approaches do not fill the grid's {campaign.cells} cells "
                    f"evenly: give a multiple of {campaign.cells}")
