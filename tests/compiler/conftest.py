@@ -82,6 +82,25 @@ def run_worldc(*args: str, cwd: Path | None = None, env: dict | None = None) -> 
     return subprocess.run([WORLDC, *args], cwd=cwd, env=full_env, capture_output=True, text=True)
 
 
+def run_worldc_here(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    """run_worldc's result (exit code, stdout, stderr) from worldc's main in this process, as run_cli
+    runs it, with `env` set meanwhile: without the 0.2 s of a new Python and worldc's imports that each
+    launcher takes (docs/test-time.md). For what worldc computes and reports; what only the launcher
+    does (a new process, its working directory and hash seed, real pipes, devices and stdout) stays
+    with run_worldc (test_cli, test_generated, test_defects_frontend and _redteam, test_fmu, ...)."""
+    saved = {name: os.environ.get(name) for name in env or {}}
+    os.environ.update(env or {})
+    try:
+        code, out, err = run_cli(*args)
+    finally:
+        for name, value in saved.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+    return subprocess.CompletedProcess([WORLDC, *args], code, out, err)
+
+
 @pytest.fixture(scope="session")
 def cache(tmp_path_factory) -> dict[str, str]:
     """The environment of a `worldc run` with a compile cache of its own, shared by the whole session:
@@ -153,8 +172,9 @@ def transport_rate(latitude: float, height: float, v_ned):
 
 
 def run_csv(folder: Path, cache: dict, world: str, columns: list[str], rows: list) -> tuple[subprocess.CompletedProcess, Path]:
-    """`worldc run` of the world text over a CSV of `columns` and `rows`, in `folder`: the process and the
-    output file (read it with csv.DictReader when the run succeeded)."""
+    """`worldc run` of the world text over a CSV of `columns` and `rows`, in `folder` (in this process:
+    run_worldc_here): its result and the output file (read it with csv.DictReader when the run
+    succeeded)."""
     import csv
 
     path = folder / "w.world"
@@ -162,7 +182,7 @@ def run_csv(folder: Path, cache: dict, world: str, columns: list[str], rows: lis
     inputs, output = folder / "in.csv", folder / "out.csv"
     with open(inputs, "w", newline="") as handle:
         csv.writer(handle).writerows([columns] + rows)
-    return run_worldc("run", str(path), "--inputs", str(inputs), "-o", str(output), env=cache), output
+    return run_worldc_here("run", str(path), "--inputs", str(inputs), "-o", str(output), env=cache), output
 
 
 def run_csv_rows(folder: Path, cache: dict, world: str, columns: list[str], rows: list) -> list[dict[str, str]]:

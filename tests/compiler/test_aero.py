@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import run_cli, run_worldc
+from conftest import run_cli, run_worldc_here
 
 A0 = 5.7  # section lift slope [1/rad]
 RHO = 1.225
@@ -205,7 +205,7 @@ def folder(tmp_path_factory):
 def reset(folder, results, cache):
     """The rows of the program run again with the parameters RESET (results wrote its files)."""
     settings = [a for name, value in RESET.items() for a in ("--param", f"{name}={value!r}")]
-    done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "reset.csv"),
+    done = run_worldc_here("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "reset.csv"),
                       *settings, env=cache)
     assert done.returncode == 0, done.stderr
     with open(folder / "reset.csv") as handle:
@@ -228,7 +228,7 @@ def results(folder, cache):
             # The wing moves forward and down (w = V sin alpha): the air meets it at +alpha.
             writer.writerow([k, 0, 0, 0, SPEED * math.cos(ALPHA), 0, SPEED * math.sin(ALPHA), roll_rate, 0, 0, *wake, *wind, circulation, RHO,
                              0, -4, 0, 1, 0, 0, 4, 0, 1, 0])
-    done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=cache)
     assert done.returncode == 0, done.stderr
     with open(folder / "out.csv") as handle:
         rows = list(csv.DictReader(handle))
@@ -478,7 +478,7 @@ def test_a_reset_out_of_its_domain_is_refused(folder, results, cache):
     for setting, message in (("IncidenceWing.incidence=1.6", "'IncidenceWing' incidence is outside its domain [-pi/2, pi/2] rad"),
                              ("EllipticPlanformWing.lift_slope=0", "'EllipticPlanformWing' lift_slope is outside its domain [1e-3, 1e3] 1/rad")):
         out = folder / "refused.csv"
-        done = run_worldc("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(out), "--param", setting,
+        done = run_worldc_here("run", str(folder / "aerotest.world"), "--inputs", str(folder / "in.csv"), "-o", str(out), "--param", setting,
                           env=cache)
         assert done.returncode == 1 and message in done.stderr, (setting, done.stderr)
         assert not out.exists()

@@ -13,7 +13,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import ROOT, run_worldc
+from conftest import ROOT, run_worldc_here
 
 from compiler import pipeline
 from compiler.cli import runner
@@ -57,7 +57,7 @@ def domain_of(column: str) -> tuple[float, float] | None:
 
 
 def input_columns(world) -> list[str]:
-    done = run_worldc("describe", str(world))
+    done = run_worldc_here("describe", str(world))
     assert done.returncode == 0, done.stderr
     return [line.split("  ")[1] for line in done.stdout.splitlines() if line.startswith("input")]
 
@@ -78,7 +78,7 @@ def write_csv(path, columns, rows) -> None:
 def run(world, tmp_path, cache, text: str | bytes) -> subprocess.CompletedProcess:
     path = tmp_path / "in.csv"
     path.write_bytes(text if isinstance(text, bytes) else text.encode())
-    return run_worldc("run", str(world), "--inputs", str(path), "-o", str(tmp_path / "out.csv"), env=cache)
+    return run_worldc_here("run", str(world), "--inputs", str(path), "-o", str(tmp_path / "out.csv"), env=cache)
 
 
 def csv_text(columns, rows) -> str:

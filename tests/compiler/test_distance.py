@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from conftest import euler321, run_csv, run_worldc
+from conftest import euler321, run_csv, run_worldc_here
 
 WORLD = """world d
 frame A : RootFrame
@@ -73,7 +73,7 @@ def test_distance_matches_numpy_for_random_poses(tmp_path, cache):
 def test_describe_lists_one_column_in_metres(tmp_path):
     world = tmp_path / "d.world"
     world.write_text(WORLD)
-    done = run_worldc("describe", str(world))
+    done = run_worldc_here("describe", str(world))
     assert done.returncode == 0, done.stderr
     assert "output  a_from_b  m  a_from_b: distance of O_A from O_B" in done.stdout.splitlines()
 
@@ -81,6 +81,6 @@ def test_describe_lists_one_column_in_metres(tmp_path):
 def test_distance_takes_no_axes(tmp_path):
     world = tmp_path / "d.world"
     world.write_text(WORLD + "query bad = distance of A relative_to B in B\n")
-    done = run_worldc("check", str(world))
+    done = run_worldc_here("check", str(world))
     assert done.returncode == 1
     assert "error[E403]: a distance query takes no 'in' clause" in done.stderr

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_worldc
+from conftest import ROOT, run_worldc, run_worldc_here
 
 pytestmark = pytest.mark.compiles
 
@@ -110,7 +110,7 @@ class Fmu:
 def _rows(world: Path, count: int, seed: int) -> tuple[list[str], list[dict[str, float]]]:
     """Inputs of an approach: every input column of describe, each a smooth function of the step around a
     valid state (positions near 45 deg N at 7600 m, body velocities of 200 m/s, airspeeds 200 m/s)."""
-    columns = [line.split("  ")[1] for line in run_worldc("describe", str(world)).stdout.splitlines()
+    columns = [line.split("  ")[1] for line in run_worldc_here("describe", str(world)).stdout.splitlines()
                if line.startswith("input") and line.split("  ")[1] != "t"]
     rng = random.Random(seed)
     phase = {c: rng.uniform(0, 2 * math.pi) for c in columns}
@@ -151,7 +151,7 @@ def _run_worldc(world: Path, columns, rows, folder: Path, cache) -> list[dict[st
         writer = csv.writer(handle)
         writer.writerow(["t"] + columns)
         writer.writerows([[repr(0.01 * k)] + [repr(row[c]) for c in columns] for k, row in enumerate(rows)])
-    done = run_worldc("run", str(world), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(world), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), env=cache)
     assert done.returncode == 0, done.stderr
     with open(folder / "out.csv") as handle:  # keyed by the FMU's names: column NAME.k is NAME[k]
         return [{re.sub(r"\.(\d+)$", r"[\1]", k): float(v) for k, v in r.items()} for r in csv.DictReader(handle)]
@@ -280,7 +280,7 @@ def test_model_description_follows_the_standard(world, fmus):
     assert all(re.fullmatch(rf"{part}(\.{part})*", n) for n in names), [n for n in names if not re.fullmatch(rf"{part}(\.{part})*", n)]
     # The inputs and outputs in describe's order, then its run-time parameters (their value references
     # follow the outputs').
-    lines = [line.split("  ") for line in run_worldc("describe", str(world)).stdout.splitlines()
+    lines = [line.split("  ") for line in run_worldc_here("describe", str(world)).stdout.splitlines()
              if not line.startswith("#") and line.split("  ")[1] != "t"]
     described = [d for d in lines if d[0] != "parameter"] + [d[:3] + [d[3].rsplit(", default ", 1)[0]] for d in lines
                                                             if d[0] == "parameter"]
@@ -355,7 +355,7 @@ def test_parameters_are_set_before_initialization_as_run_sets_them(fmus, tmp_pat
         writer = csv.writer(handle)
         writer.writerow(["t"] + columns)
         writer.writerows([[repr(0.01 * k)] + [repr(row[c]) for c in columns] for k, row in enumerate(rows)])
-    done = run_worldc("run", str(REFUELING), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"),
+    done = run_worldc_here("run", str(REFUELING), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"),
                       "--param", "TankerVortices.mass=240000", "--param", "Turbulence.seed=8", env=cache)
     assert done.returncode == 0, done.stderr
     with open(tmp_path / "out.csv") as handle:

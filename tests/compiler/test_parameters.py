@@ -12,13 +12,13 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_worldc
+from conftest import ROOT, run_worldc_here
 
 REFUELING = ROOT / "examples" / "refueling.world"
 
 
 def test_describe_lists_the_parameters_first_with_their_defaults():
-    lines = run_worldc("describe", str(REFUELING)).stdout.splitlines()
+    lines = run_worldc_here("describe", str(REFUELING)).stdout.splitlines()
     parameters = [line for line in lines if line.startswith("parameter ")]
     assert lines[:len(parameters)] == parameters
     assert "parameter  Turbulence.seed  1  seed of the field's own random sequence (wind 'Turbulence'), default 7" in parameters
@@ -34,7 +34,7 @@ def _rows(path: Path) -> list[dict[str, float]]:
 
 def _inputs(tmp_path: Path, steps: int = 30) -> Path:
     """Steady flight: every input 0 but the time step, the airspeeds and unit quaternions."""
-    columns = [line.split("  ")[1] for line in run_worldc("describe", str(REFUELING)).stdout.splitlines()
+    columns = [line.split("  ")[1] for line in run_worldc_here("describe", str(REFUELING)).stdout.splitlines()
                if line.startswith("input ") and line.split("  ")[1] != "t"]
     path = tmp_path / "in.csv"
     with open(path, "w", newline="") as handle:
@@ -57,7 +57,7 @@ def test_run_sets_parameters_for_a_run(tmp_path, cache):
     for name, settings in (("plain", []), ("defaults", ["--param", "Turbulence.seed=7", "--param", "TankerVortices.mass=120000"]),
                            ("seed", ["--param", "Turbulence.seed=8"]), ("heavy", ["--param", "TankerVortices.mass=240000"]),
                            ("dense", ["--param", "ReceiverAero.density=1.1"])):
-        done = run_worldc("run", str(REFUELING), "--inputs", str(inputs), "-o", str(tmp_path / f"{name}.csv"), *settings, env=cache)
+        done = run_worldc_here("run", str(REFUELING), "--inputs", str(inputs), "-o", str(tmp_path / f"{name}.csv"), *settings, env=cache)
         assert done.returncode == 0, done.stderr
         outputs[name] = _rows(tmp_path / f"{name}.csv")
     assert outputs["defaults"] == outputs["plain"]
@@ -80,7 +80,7 @@ def test_run_sets_parameters_for_a_run(tmp_path, cache):
     assert any(abs(a[c]) > 1.0 for a in outputs["plain"] for c in delta)
     # A file of settings is the same as the options.
     (tmp_path / "study.params").write_text("# approach 12\nTurbulence.seed = 8   # another realisation\n\n")
-    done = run_worldc("run", str(REFUELING), "--inputs", str(inputs), "-o", str(tmp_path / "file.csv"),
+    done = run_worldc_here("run", str(REFUELING), "--inputs", str(inputs), "-o", str(tmp_path / "file.csv"),
                       "--params", str(tmp_path / "study.params"), env=cache)
     assert done.returncode == 0, done.stderr
     assert _rows(tmp_path / "file.csv") == outputs["seed"]
@@ -102,7 +102,7 @@ def test_a_bad_setting_is_named_and_writes_nothing(tmp_path, cache):
         (["--param", "Turbulence.sigma.y=-1"], "--param: error: 'Turbulence' sigma.y is outside its domain [0, 1e5] m/s"),
     ]
     for settings, message in cases:
-        done = run_worldc("run", str(REFUELING), "--inputs", str(inputs), "-o", str(out), *settings, env=cache)
+        done = run_worldc_here("run", str(REFUELING), "--inputs", str(inputs), "-o", str(out), *settings, env=cache)
         assert done.returncode == 1 and message in done.stderr, (settings, done.stderr)
         assert "Traceback" not in done.stderr and not out.exists(), settings
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import ROOT, run_worldc
+from conftest import ROOT, run_worldc, run_worldc_here
 
 UAV = ROOT / "examples" / "uav_camera.world"
 REFUELING = ROOT / "examples" / "refueling.world"
@@ -80,7 +80,7 @@ def _uav_rows(n):
 def test_uav_camera_against_numpy(tmp_path, cache):
     header, rows = _uav_rows(25)
     _write(tmp_path / "in.csv", [header] + rows)
-    done = run_worldc("run", str(UAV), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(UAV), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
     assert done.returncode == 0, done.stderr
     with open(tmp_path / "out.csv") as handle:
         out = list(csv.DictReader(handle))
@@ -184,7 +184,7 @@ def test_bad_csv_is_located_and_writes_nothing(tmp_path, cache, edit, message, l
     header, rows = _uav_rows(2)
     header, rows = edit(header, rows)
     _write(tmp_path / "in.csv", [header] + rows)
-    done = run_worldc("run", str(UAV), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(UAV), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
     assert done.returncode == 1
     assert f"in.csv:{line}: error: {message}" in done.stderr, done.stderr
     assert not (tmp_path / "out.csv").exists()
@@ -192,12 +192,12 @@ def test_bad_csv_is_located_and_writes_nothing(tmp_path, cache, edit, message, l
 
 
 def test_refueling_latitude_out_of_range(tmp_path, cache):
-    described = run_worldc("describe", str(REFUELING)).stdout.splitlines()
+    described = run_worldc_here("describe", str(REFUELING)).stdout.splitlines()
     header = [line.split("  ")[1] for line in described if line.startswith("input")]
     row = [0.0] * len(header)
     row[header.index("TankerCarriedNED.position.latitude")] = 2.0
     _write(tmp_path / "in.csv", [header, row])
-    done = run_worldc("run", str(REFUELING), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(REFUELING), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
     assert done.returncode == 1 and "'TankerCarriedNED' position.latitude" in done.stderr, done.stderr
 
 

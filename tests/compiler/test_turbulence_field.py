@@ -10,7 +10,7 @@ import csv
 import numpy as np
 import pytest
 
-from conftest import run_worldc
+from conftest import run_worldc_here
 
 pytestmark = pytest.mark.compiles
 
@@ -54,7 +54,7 @@ def _winds(world, rows, cache, *extra) -> np.ndarray:
     folder = world.parent
     with open(folder / "in.csv", "w", newline="") as handle:
         csv.writer(handle).writerows([COLUMNS] + rows)
-    done = run_worldc("run", str(world), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), *extra, env=cache)
+    done = run_worldc_here("run", str(world), "--inputs", str(folder / "in.csv"), "-o", str(folder / "out.csv"), *extra, env=cache)
     assert done.returncode == 0, done.stderr
     with open(folder / "out.csv") as handle:
         out = list(csv.DictReader(handle))

@@ -15,7 +15,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import ROOT, run_cli, run_worldc
+from conftest import ROOT, run_cli, run_worldc_here
 
 pytestmark = pytest.mark.compiles
 
@@ -50,7 +50,7 @@ def _run(folder, world, columns, rows, cache, *extra):
     inputs, output = folder / "in.csv", folder / "out.csv"
     with open(inputs, "w", newline="") as handle:
         csv.writer(handle).writerows([columns] + rows)
-    done = run_worldc("run", str(world), "--inputs", str(inputs), "-o", str(output), *extra, env=cache)
+    done = run_worldc_here("run", str(world), "--inputs", str(inputs), "-o", str(output), *extra, env=cache)
     assert done.returncode == 0, done.stderr
     with open(output) as handle:
         return list(csv.DictReader(handle))
@@ -147,7 +147,7 @@ def _expected(p, gain, length, times=3):
 
 def test_every_kind_of_quantity_reaches_the_type_in_si(tmp_path, cache):
     world = _mine(tmp_path)
-    done = run_worldc("describe", str(world))
+    done = run_worldc_here("describe", str(world))
     assert "parameter  W.length  m" in done.stdout and "input  W.gain  1" in done.stdout and "input  W.offset.x  m/s" not in done.stdout
     columns = ["t", "Probe.position.x", "Probe.position.y", "Probe.position.z", "W.gain"]
     rows = [[0, 1.0, 2.0, 3.0, 1.0], [1, -40.0, 7.0, 0.5, 2.5]]
@@ -180,7 +180,7 @@ def test_a_type_that_misses_the_interface_is_named_at_its_header(tmp_path, cache
     world = _mine(tmp_path, FIELD.replace("worldc::Vec3 at(const worldc::Vec3& x) const {", "worldc::Vec3 at(const worldc::Vec3& x) {"))
     inputs = tmp_path / "in.csv"
     inputs.write_text("t,Probe.position.x,Probe.position.y,Probe.position.z,W.gain\n0,1,2,3,1\n")
-    done = run_worldc("run", str(world), "--inputs", str(inputs), env=cache)
+    done = run_worldc_here("run", str(world), "--inputs", str(inputs), env=cache)
     assert done.returncode != 0
     line = FIELD.splitlines().index("WORLDC_USER_WIND_FIELD_WITH_INPUTS(test_fields::Linear);") + 1
     assert f"linear.hpp:{line}:" in done.stderr and "user_wind_field_at" in done.stderr, done.stderr

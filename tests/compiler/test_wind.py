@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from compiler.cli import runner
-from conftest import CXX98, ROOT, run_cli, run_worldc
+from conftest import CXX98, ROOT, run_cli, run_worldc_here
 
 WORLD = """world windy
     earth Earth
@@ -65,7 +65,7 @@ def _run(world, rows, tmp_path, cache):
         header += [f"{q}.at.x", f"{q}.at.y", f"{q}.at.z"]
     with open(tmp_path / "in.csv", "w", newline="") as handle:
         csv.writer(handle).writerows([header] + [[row.get(h, 0.0) for h in header] for row in rows])
-    done = run_worldc("run", str(world), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(world), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
     assert done.returncode == 0, done.stderr
     with open(tmp_path / "out.csv") as handle:
         return list(csv.DictReader(handle))
@@ -214,7 +214,7 @@ def test_cs25_gust_is_fixed_in_the_air_and_penetrated_along_x(tmp_path, cache):
     xs = [0.0, 100.0, 100 + h / 2, 100 + h, 100 + 1.5 * h, 100 + 2 * h, 300.0]
     with open(tmp_path / "in.csv", "w", newline="") as handle:
         csv.writer(handle).writerows([["t", "Nose.position.x", "Nose.position.y", "Nose.position.z"]] + [[i, x, 7.0, -3.0] for i, x in enumerate(xs)])
-    done = run_worldc("run", str(tmp_path / "gusty.world"), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
+    done = run_worldc_here("run", str(tmp_path / "gusty.world"), "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "out.csv"), env=cache)
     assert done.returncode == 0, done.stderr
     with open(tmp_path / "out.csv") as handle:
         out = list(csv.DictReader(handle))
