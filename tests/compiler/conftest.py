@@ -125,7 +125,10 @@ def cxx98_eigen(tmp_path_factory) -> list[str]:
     checks. It hides no missing include: generated code names nothing of Eigen (the checks that use
     this assert it), it reaches Eigen through worldc/types.hpp, whose first include is <Eigen/Core>,
     and each runtime header compiles alone in the C++ build's header checks."""
-    header = tmp_path_factory.mktemp("cxx98-eigen") / "eigen_core.hpp"
+    shared = os.environ.get("WORLDC_TEST_CACHE")  # tests/run.sh: the fuzz sample after it takes it too
+    folder = Path(shared) / "cxx98-eigen" if shared else tmp_path_factory.mktemp("cxx98-eigen")
+    folder.mkdir(parents=True, exist_ok=True)
+    header = folder / "eigen_core.hpp"
     header.write_text("#include <Eigen/Core>\n")
     subprocess.run(CXX98 + ["-x", "c++-header", str(header), "-o", f"{header}.gch"], check=True)
     return ["-include", str(header), "-Winvalid-pch"]

@@ -17,6 +17,30 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 CXX98 = ["g++", "-std=c++98", "-pedantic", "-Wall", "-Wextra", "-Werror", "-I", str(ROOT / "runtime" / "include"),
          "-isystem", "/usr/include/eigen3"]
+# What the compiles add to CXX98: a precompiled <Eigen/Core> (use_precompiled_eigen), else nothing.
+EIGEN: list[str] = []
+
+
+def use_precompiled_eigen(folder: Path) -> None:
+    """Every compile of the campaign starts from <Eigen/Core> precompiled, as the compiler tests' syntax
+    checks do (tests/compiler/conftest.py, cxx98_eigen: generated code names nothing of Eigen and
+    reaches it through worldc/types.hpp, whose first include is <Eigen/Core>): the header their session
+    built under WORLDC_TEST_CACHE (tests/run.sh), if g++ takes it, else one built into `folder`.
+    -Winvalid-pch with -Werror: a header g++ would not use is an error, never a silent parse."""
+    shared = os.environ.get("WORLDC_TEST_CACHE")
+    if shared:
+        header = Path(shared) / "cxx98-eigen" / "eigen_core.hpp"
+        flags = ["-include", str(header), "-Winvalid-pch"]
+        taken = Path(f"{header}.gch").is_file() and subprocess.run(
+            CXX98 + flags + ["-fsyntax-only", "-x", "c++", "-"], input=b"", capture_output=True).returncode == 0
+        if taken:
+            EIGEN[:] = flags
+            return
+    folder.mkdir(parents=True, exist_ok=True)
+    header = folder / "eigen_core.hpp"
+    header.write_text("#include <Eigen/Core>\n")
+    subprocess.run(CXX98 + ["-x", "c++-header", str(header), "-o", f"{header}.gch"], check=True)
+    EIGEN[:] = ["-include", str(header), "-Winvalid-pch"]
 
 
 def _f(x: float) -> str:
@@ -173,7 +197,7 @@ def compile_and_run(batch, folder: Path, library: Path, timeout: float = 300) ->
     source = folder / "batch.cpp"
     exe = folder / "batch"
     source.write_text(program(batch))
-    done = subprocess.run(CXX98 + ["-O0", str(source), str(library), "-o", str(exe)], capture_output=True, text=True,
+    done = subprocess.run(CXX98 + EIGEN + ["-O0", str(source), str(library), "-o", str(exe)], capture_output=True, text=True,
                           timeout=timeout)
     if done.returncode != 0:
         if len(batch) == 1:
@@ -191,7 +215,7 @@ def compile_and_run(batch, folder: Path, library: Path, timeout: float = 300) ->
 def syntax_check(folder: Path) -> str:
     """g++ -std=c++98 ... -fsyntax-only of each generated source of one world; the errors, or ''."""
     for cpp in sorted(folder.glob("*.cpp")):
-        done = subprocess.run(CXX98 + ["-fsyntax-only", str(cpp)], capture_output=True, text=True)
+        done = subprocess.run(CXX98 + EIGEN + ["-fsyntax-only", str(cpp)], capture_output=True, text=True)
         if done.returncode != 0:
             return done.stderr[-3000:]
     return ""

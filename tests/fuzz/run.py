@@ -52,6 +52,7 @@ class Campaign:
         self.failures: list[tuple[str, str, str]] = []  # (kind, case id, detail)
         self.pool = worker.Pool(args.jobs, args.timeout)
         worker.clean(self.work)
+        harness.use_precompiled_eigen(self.work / "eigen")
 
     # ---- bookkeeping
     def fail(self, kind: str, case: str, detail: str, files: dict[str, bytes]) -> None:
@@ -136,7 +137,8 @@ class Campaign:
                     cxx_left -= 1
                     self.counts["C++98 compiles (mutants)"] += 1
                     for cpp in sorted(out.glob("*.cpp")):
-                        done = subprocess.run(harness.CXX98 + ["-fsyntax-only", str(cpp)], capture_output=True, text=True)
+                        done = subprocess.run(harness.CXX98 + harness.EIGEN + ["-fsyntax-only", str(cpp)], capture_output=True,
+                                              text=True)
                         if done.returncode != 0:
                             self.fail("C++98 compile failure", case, done.stderr[-3000:], files)
                             break
