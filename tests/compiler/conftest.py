@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import contextlib
 import io
+import locale
 import os
+import selectors
+import signal
 import subprocess
 import sys
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -80,6 +85,82 @@ def run_worldc(*args: str, cwd: Path | None = None, env: dict | None = None) -> 
     """worldc as a user runs it: the launcher in a new process."""
     full_env = dict(os.environ, **(env or {}))
     return subprocess.run([WORLDC, *args], cwd=cwd, env=full_env, capture_output=True, text=True)
+
+
+def run_worldc_forked(*args: str, env: dict | None = None, timeout: float | None = None) -> subprocess.CompletedProcess:
+    """run_worldc's result (exit code, stdout, stderr, subprocess.TimeoutExpired after `timeout` s, the
+    process killed) from worldc's main in a child forked from this process, which has worldc imported:
+    a process of its own, with real pipes for its standard streams (as the interpreter opens them) and
+    `env` added to this one's environment, without the 0.2 s of a new Python and worldc's imports that
+    each launcher takes (docs/test-time.md). For the defects' tests, whose every run is a process with
+    a time limit. The launcher itself (the shell script, `python3 -P -m compiler`, a hash seed of its
+    own) is run_worldc's; with another thread running (a fork keeps only this one) it is run_worldc."""
+    if threading.active_count() > 1:
+        full_env = dict(os.environ, **(env or {}))
+        return subprocess.run([WORLDC, *args], env=full_env, capture_output=True, text=True, timeout=timeout)
+    if args[:1] == ("run",):
+        _compilers_seen.append(f"{WORLDC} run")  # what the launcher's Popen would have noted
+    pipes = [os.pipe() for _ in range(3)]  # stdin, stdout, stderr
+    pid = os.fork()
+    if pid == 0:  # the child: ends in os._exit, never returns into the test session
+        code = 1
+        try:
+            for target, fd in zip((0, 1, 2), (pipes[0][0], pipes[1][1], pipes[2][1])):
+                os.dup2(fd, target)
+            for read, write in pipes:
+                os.close(read)
+                os.close(write)
+            os.environ.update(env or {})
+            streams = [(sys.__stdin__, "r"), (sys.__stdout__, "w"), (sys.__stderr__, "w")]
+            sys.stdin, sys.stdout, sys.stderr = (
+                io.TextIOWrapper(io.FileIO(fd, mode, closefd=False), encoding=like.encoding, errors=like.errors,
+                                 line_buffering=fd == 2) for fd, (like, mode) in enumerate(streams))
+            try:
+                code = cli.main(list(args))  # what `python3 -m compiler` passes to sys.exit
+            except SystemExit as exit:  # argparse's usage errors, as the interpreter ends on them
+                code = exit.code if isinstance(exit.code, int) or exit.code is None else 1
+                if not isinstance(exit.code, (int, type(None))):
+                    print(exit.code, file=sys.stderr)
+            code = 0 if code is None else code
+            try:
+                sys.stdout.flush()
+            except OSError:
+                code = 120  # the interpreter's status when it cannot flush stdout at exit
+            sys.stderr.flush()
+        except BaseException:  # a traceback, as the interpreter prints it
+            import traceback
+
+            traceback.print_exc()
+            sys.stderr.flush()
+        finally:
+            os._exit(code)
+    for fd in (pipes[0][0], pipes[1][1], pipes[2][1], pipes[0][1]):
+        os.close(fd)  # the child has them; stdin: nothing to read
+    output = {pipes[1][0]: [], pipes[2][0]: []}
+    deadline = None if timeout is None else time.monotonic() + timeout
+    with selectors.DefaultSelector() as selector:
+        for fd in output:
+            selector.register(fd, selectors.EVENT_READ)
+        while selector.get_map():
+            left = None if deadline is None else deadline - time.monotonic()
+            if left is not None and left <= 0:
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+                for fd in output:
+                    os.close(fd)
+                raise subprocess.TimeoutExpired([WORLDC, *args], timeout)
+            for key, _ in selector.select(left):
+                data = os.read(key.fd, 65536)
+                if data:
+                    output[key.fd].append(data)
+                else:
+                    selector.unregister(key.fd)
+                    os.close(key.fd)
+    _, status = os.waitpid(pid, 0)
+    # decoded as subprocess.run(text=True) does: the locale's encoding, universal newlines
+    encoding = locale.getpreferredencoding(False)
+    out, err = (b"".join(output[pipes[k][0]]).decode(encoding).replace("\r\n", "\n").replace("\r", "\n") for k in (1, 2))
+    return subprocess.CompletedProcess([WORLDC, *args], os.waitstatus_to_exitcode(status), out, err)
 
 
 def run_worldc_here(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:

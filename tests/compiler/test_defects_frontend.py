@@ -1,7 +1,8 @@
 """Reliability defects of the front end (issue 11), one test per defect, named after it.
 
 Every run of worldc here is a child process with a time limit, so that a regression to a hang fails
-the test instead of stopping the suite.
+the test instead of stopping the suite: forked from this one (conftest.run_worldc_forked), which has
+worldc imported, not a new Python each.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import textwrap
 
 import pytest
 
-from conftest import ROOT, WORLDC, run_cli
+from conftest import ROOT, run_cli, run_worldc_forked
 
 from compiler import emit, plan
 from compiler.read import parse  # noqa: E402 (conftest puts the checkout on sys.path)
@@ -24,7 +25,7 @@ LOCATED = re.compile(r"^(?:.*?):(\d+):(\d+): (error|warning)\[([EW]\d{3})\]", re
 
 def worldc(*args: str, timeout: float = TIMEOUT) -> subprocess.CompletedProcess:
     try:
-        return subprocess.run([WORLDC, *map(str, args)], capture_output=True, text=True, timeout=timeout)
+        return run_worldc_forked(*map(str, args), timeout=timeout)
     except subprocess.TimeoutExpired:
         pytest.fail(f"worldc {' '.join(map(str, args))} ran longer than {timeout} s")
 

@@ -14,15 +14,17 @@ import time
 
 import pytest
 
-from conftest import ROOT, WORLDC
+from conftest import ROOT, WORLDC, run_worldc_forked
 from compiler.diagnostics import SHOWN
 
 TIMEOUT = 20  # seconds
 
 
 def worldc(*args, timeout: float = TIMEOUT, env: dict | None = None) -> subprocess.CompletedProcess:
+    """worldc in a process of its own with a time limit: forked from this one (conftest.run_worldc_forked),
+    which has worldc imported, not a new Python each; `env` added to this one's environment."""
     try:
-        return subprocess.run([WORLDC, *map(str, args)], capture_output=True, text=True, timeout=timeout, env=env)
+        return run_worldc_forked(*map(str, args), timeout=timeout, env=env)
     except subprocess.TimeoutExpired:
         pytest.fail(f"worldc {' '.join(map(str, args))} ran longer than {timeout} s")
 
