@@ -164,6 +164,17 @@ class WindGrid:
 
 
 @dataclass(frozen=True)
+class TerrainGrid:
+    """A terrain's elevations read from its file at compile time (compiler/read/terraingrid.py)."""
+
+    axes: str  # 'local' (x, y of the terrain's frame [m]) or 'geodetic' (latitude, longitude [rad])
+    origin: tuple[float, float]  # the first node: (x0, y0) [m] or (latitude, longitude) [rad]
+    spacing: tuple[float, float]  # between nodes: (dx, dy) [m] or (dlatitude, dlongitude) [rad]
+    size: tuple[int, int]  # nodes along each axis, each >= 2
+    values: tuple[float, ...]  # elevations [m] (above the frame's x-y plane, or the ellipsoid), first index fastest
+
+
+@dataclass(frozen=True)
 class UserQuantity:
     """A parameter or input of a user-written wind model: the member of its C++ struct of that name."""
 
