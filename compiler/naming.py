@@ -139,6 +139,16 @@ CLOCK = "clock_"
 RECORD = "record_"
 
 
+def sensor_member(sensor: str) -> str:
+    """The base of the member holding a sensor."""
+    return f"sensor_{sensor}"
+
+
+def terrain_data(terrain: str) -> str:
+    """The constant array of a terrain grid's elevations, in the source's anonymous namespace."""
+    return f"terrain_{terrain}"
+
+
 def grid_data(wind: str) -> str:
     """The constant array of a gridded wind field's values, in the source's anonymous namespace."""
     return f"grid_{wind}"

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from . import aero as check_aero
+from . import sensors as check_sensors
 from ..resolve import model
 from ..kinds import coordinates, domains, queries
 from ..diagnostics import Note, Sink
@@ -53,6 +54,11 @@ def check(world: model.Model, sink: Sink) -> None:
             _twists_known(world, f"aero element '{aero.name}'", aero.span, sink, aero.name, earth)
     for surface in world.surfaces:
         check_aero.surface(surface, sink)
+    for record in world.sensors:
+        check_sensors.sensor(world, record, sink)
+    if chains:
+        for query in world.queries:
+            check_sensors.query(world, query, sink)
 
 
 def _twists_known(world: model.Model, who: str, span, sink: Sink, subject: str, reference: str) -> None:

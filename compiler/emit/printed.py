@@ -223,6 +223,10 @@ def _data(spell: Speller, plan) -> tuple[tuple[str, ...], ...]:
         rows = tuple("    " + ", ".join(cpp.double(v) for v in w.data[i:i + 3]) + "," for i in range(0, len(w.data), 3))
         blocks.append((f"// wind '{w.name}': u, v, w [m/s] per node, x index fastest, then y, then z",
                        f"const double {w.data_name}[] = {{", *rows, "};"))
+    for t in plan.terrain_data:
+        rows = tuple("    " + ", ".join(cpp.double(v) for v in t.data[i:i + 4]) + "," for i in range(0, len(t.data), 4))
+        blocks.append((f"// terrain '{t.name}': elevations [m] per node, first index fastest",
+                       f"const double {t.data_name}[] = {{", *rows, "};"))
     for a in plan.aeros:
         lines = []
         for s in a.surfaces:

@@ -10,7 +10,7 @@ from __future__ import annotations
 from .. import naming as cpp
 from ..kinds import wind_models
 from ..plan import ir
-from ..kinds import coordinates, orientations, queries
+from ..kinds import coordinates, orientations, queries, sensors
 
 # Runtime functions, by vocabulary name.
 _NAMESPACE_OF_FUNCTION = {
@@ -19,6 +19,7 @@ _NAMESPACE_OF_FUNCTION = {
                "relative_twist", "rotate", "rotate_back", "subtract_vectors", "to_vec3", "transform_point", "translate_point",
                "transport_rate_ned"),
     "worldc::wind": tuple(f for m in wind_models.MODELS.values() for f in m.functions),
+    "worldc::sensors": ("boresight_angle",),
 }
 FUNCTIONS = {name: f"{namespace}::{name}" for namespace, names in _NAMESPACE_OF_FUNCTION.items() for name in names}
 FUNCTIONS.update({"aero_section": "worldc::aero::section", "aero_check_shape": "worldc::aero::check_shape",
@@ -73,6 +74,8 @@ class Speller:
         if node.name == "wind":  # a model's runtime class, with its capacity when it is a template
             spelled = wind_models.MODELS[node.args[0]].cpp_class
             return f"{spelled}<{', '.join(str(a) for a in node.args[1:])}>" if len(node.args) > 1 else spelled
+        if node.name == "sensor":  # a sensor's runtime class, by its keyword and model
+            return sensors.SENSORS[node.args[0]].models[node.args[1]].cpp_class
         if node.name == "user":  # a type of the user's header, by its qualified name's parts
             return "::".join(node.args)
         name = TYPES[node.name]

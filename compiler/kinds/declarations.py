@@ -11,8 +11,10 @@ from typing import Callable
 from ..resolve import aero as resolve_aero
 from ..resolve import frames as resolve_frames
 from ..resolve import query as resolve_query
+from ..resolve import sensor as resolve_sensor
 from ..resolve import user_wind as resolve_user_wind
 from ..resolve import wind as resolve_wind
+from . import sensors
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,8 @@ KINDS: dict[str, DeclarationKind] = {
         DeclarationKind("surface", "surface NAME : AERO", "surface", parent=True, body=True, definition=False, properties=_SURFACE,
                         listing=_listing("the properties of surface are", _SURFACE), resolver=resolve_aero.surface,
                         repeated=("section",)),
+        *(DeclarationKind(keyword, f"{keyword} NAME : FRAME", sensor.called, parent=True, body=True, definition=False, properties=None,
+                          listing="", resolver=resolve_sensor.sensor) for keyword, sensor in sensors.SENSORS.items()),
         DeclarationKind("query", "query NAME = ...", "query", parent=False, body=False, definition=True, properties=(),
                         listing="", resolver=resolve_query.query),
     )

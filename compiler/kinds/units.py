@@ -23,13 +23,15 @@ UNITS: dict[str, dict[str, float]] = {
     "lift_slope": {"per_rad": 1.0, "per_deg": 180.0 / math.pi},
     "frequency": {"Hz": 1.0, "kHz": 1000.0},
     "eddy_dissipation": {"m^2/s^3": 1.0, "cm^2/s^3": 1e-4},
+    "pixel": {"px": 1.0},
+    "magnetic_flux_density": {"T": 1.0, "uT": 1e-6, "nT": 1e-9},
 }
 
 # kind -> the name of its SI unit: the one table of SI units. Inputs are in these units, and the columns
 # of describe and run name them.
 SI_UNIT: dict[str, str] = {"length": "m", "angle": "rad", "velocity": "m/s", "angular_velocity": "rad/s", "time": "s",
            "mass": "kg", "density": "kg/m^3", "force": "N", "moment": "N.m", "circulation": "m^2/s", "lift_slope": "1/rad",
-           "area": "m^2", "frequency": "Hz", "eddy_dissipation": "m^2/s^3",
+           "area": "m^2", "frequency": "Hz", "eddy_dissipation": "m^2/s^3", "pixel": "px", "magnetic_flux_density": "T",
            "dimensionless": "1"}
 
 KIND_OF_UNIT: dict[str, str] = {unit: kind for kind, table in UNITS.items() for unit in table}
@@ -40,6 +42,7 @@ SI_BASE_UNITS: dict[str, dict[str, int]] = {
     "m": {"m": 1}, "rad": {"rad": 1}, "m/s": {"m": 1, "s": -1}, "rad/s": {"s": -1, "rad": 1}, "s": {"s": 1},
     "kg": {"kg": 1}, "kg/m^3": {"kg": 1, "m": -3}, "N": {"kg": 1, "m": 1, "s": -2}, "N.m": {"kg": 1, "m": 2, "s": -2},
     "m^2/s": {"m": 2, "s": -1}, "1/rad": {"rad": -1}, "m^2": {"m": 2}, "Hz": {"s": -1}, "m^2/s^3": {"m": 2, "s": -3}, "1": {},
+    "px": {}, "T": {"kg": 1, "s": -2, "A": -1},
 }
 
 

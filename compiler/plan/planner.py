@@ -28,6 +28,7 @@ from ..resolve.model import ROOT
 from . import history as plan_history
 from . import sources as plan_sources
 from . import wind as plan_wind
+from ..kinds import sensors
 from .aero_step import AeroPlanning
 from .inputs import InputPlanning
 from .ir import MAT3, VEC3, Zero, Assign, Comment, Do, Field, FrameTag, Input, Integer, Invoke, Local, Make, Member, Method, Number, T, Variable
@@ -88,6 +89,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
         self.query_positions = {q.name: k for k, q in enumerate(world.queries)}
         self.ned_velocities: dict[str, Member] = {}  # a 'velocity wgs84_rates' frame's velocity in its NED axes
         self.wind_members: dict[str, Member] = {}  # each wind field's member (its binding's), for its readers
+        self.sensor_members: dict[str, Member] = {}  # each sensor's, for its queries
 
     def run(self) -> Plan:
         order = self._tree_order()
@@ -107,16 +109,13 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             binding = plan_wind.bind(wind, self._name(naming.wind_field(wind.name)), self._pose_in(wind.frame))
             winds.append(binding)
             self.wind_members[wind.name] = Member(binding.member)
-            if binding.input_fields:
-                groups.append(InputGroup(wind.name, binding.input_fields))
-            for column, unit, meaning, domain in binding.columns:
-                path = tuple(column.split("."))
-                columns.append(Column(column, unit, f"{meaning} (wind '{wind.name}')", Input(path)))
-                checks.append(Check(check_call(domain, Input(path), wind.name, ".".join(path[1:]))))
-            if binding.parameter_fields:
-                self.parameter_groups.append(InputGroup(wind.name, binding.parameter_fields))
-            for name, unit, meaning, domain, default in binding.parameters:
-                self._parameter(name, unit, f"{meaning} (wind '{wind.name}')", domain, default)
+            self._bound(binding, f"wind '{wind.name}'", groups, columns, checks)
+        sensor_bindings = []
+        for sensor in self.world.sensors:
+            binding = plan_wind.bind(sensor, self._name(naming.sensor_member(sensor.name)), spec=sensors.spec(sensor))
+            sensor_bindings.append(binding)
+            self.sensor_members[sensor.name] = Member(binding.member)
+            self._bound(binding, f"{sensors.SENSORS[sensor.keyword].called} '{sensor.name}'", groups, columns, checks)
         self.aero_bindings = {a.name: self._aero_binding(a) for a in self.world.aeros}
         queries, histories = [], []
         for query in self.world.queries:
@@ -138,7 +137,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
                     "worldc/transport_rate.hpp", "worldc/typed.hpp", "worldc/version.hpp"]
         if timed:
             includes.insert(1, "worldc/history.hpp")
-        includes += sorted({h for w in winds for h in w.headers})
+        includes += sorted({h for w in winds + sensor_bindings for h in w.headers})
         if aeros:
             includes += ["worldc/aero/lifting_line.hpp", "worldc/aero/spanwise.hpp"]
         # The headers of the user's wind models, after the runtime's, found relative to the .world file.
@@ -155,11 +154,14 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             Variable(T("array", VEC3, a.strips), a.winds_member, f"aero '{a.name}': wind at each control point, in its axes")))
         sections = [Section(title, tuple(members), bool(_blocks(members, block))) for members, block, title in pose_sections]
         sections.append(Section("Wind fields, each written in its frame's local coordinates.", wind_members))
+        sections.append(Section("Sensors, each at its frame's origin, in its frame's axes.", tuple(
+            Variable(b.type, b.member, f"{sensors.SENSORS[s.keyword].called} '{s.name}' ({s.model}), in '{s.frame}'")
+            for s, b in zip(self.world.sensors, sensor_bindings))))
         sections.append(Section("Lifting lines, built and factorized at construction, and the wind at their control points.", aero_members))
         sections.append(Section(twist_section[2], tuple(twist_section[0]), bool(_blocks(*twist_section[:2]))))
         if histories:
             sections.append(Section(plan_history.title(histories, self.world.max_step_rate), plan_history.members(histories)))
-        constructor = [[s] for s in self.constant_init] + [list(w.construction) for w in winds if w.construction]
+        constructor = [[s] for s in self.constant_init] + [list(w.construction) for w in winds + sensor_bindings if w.construction]
         # Each group of the step, and whether it reads the inputs: a moving edge does, a composition of
         # members does not, the others are looked at (see _body).
         step = [[Comment(f"frame '{e.frame}'"), *e.statements] for e in updates]
@@ -170,6 +172,8 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             step += [([Comment(title)] if k == 0 else []) + [s] for k, s in enumerate(section)]
             step_reads += [read] * len(section)
         step += [[Comment(f"wind '{w.name}'"), *w.per_step] for w in winds if w.per_step]
+        step += [[Comment(f"{sensors.SENSORS[s.keyword].called} '{s.name}'"), *b.per_step]
+                 for s, b in zip(self.world.sensors, sensor_bindings) if b.per_step]
         step += [[Comment(f"aero '{a.name}': the wind at each control point, then the lifting line in the full and the mean flow"),
                   *a.per_step] for a in aeros]
         step_reads += [None] * (len(step) - len(step_reads))
@@ -201,6 +205,8 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             aeros=tuple(aeros),
             surfaces=tuple(s for a in aeros for s in a.surfaces),
             wind_data=tuple(w for w in winds if w.data_name),
+            sensors=tuple(sensor_bindings),
+            terrain_data=tuple(b for b in sensor_bindings if b.data_name),
             includes=tuple(includes),
             queries=tuple(queries),
             member_blocks=tuple(b for members, block, _ in pose_sections + (twist_section,) for b in _blocks(members, block)),
@@ -218,6 +224,8 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             parameter_defaults=tuple(self.parameter_defaults),
             parameter_checks=tuple(self.parameter_checks),
             reset_statements=tuple(s for w in winds for s in ([Comment(f"wind '{w.name}'"), *w.on_reset] if w.on_reset else []))
+            + tuple(st for s, b in zip(self.world.sensors, sensor_bindings)
+                    for st in ([Comment(f"{sensors.SENSORS[s.keyword].called} '{s.name}'"), *b.on_reset] if b.on_reset else []))
             + tuple(s for a in aeros for s in a.on_reset),
             timed=timed,
             histories=tuple(histories),
@@ -226,6 +234,7 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             + tuple(s for w in winds for s in w.on_clear),
             user_headers=tuple(dict.fromkeys(m.header for m in self.world.wind_models if any(w.user is m for w in self.world.winds))),
             dependencies=tuple(dict.fromkeys([w.parameters["file"].text for w in self.world.winds if w.model == "grid"]
+                                             + [s.parameters["file"].text for s in self.world.sensors if s.grid is not None]
                                              + [m.header for m in self.world.wind_models]
                                              + [s.geometry for s in self.world.surfaces if s.geometry is not None])),
         )
@@ -236,6 +245,21 @@ class _Planner(PosePlanning, TwistPlanning, InputPlanning, QueryPlanning, AeroPl
             table.clear()
         return plan
 
+
+    def _bound(self, binding, whose: str, groups, columns, checks) -> None:
+        """The inputs and run-time parameters of a bound model (a wind field's, a sensor's): its input
+        group, columns and checks, its parameters and their checks."""
+        name = binding.name
+        if binding.input_fields:
+            groups.append(InputGroup(name, binding.input_fields))
+        for column, unit, meaning, domain in binding.columns:
+            path = tuple(column.split("."))
+            columns.append(Column(column, unit, f"{meaning} ({whose})", Input(path)))
+            checks.append(Check(check_call(domain, Input(path), name, ".".join(path[1:]))))
+        if binding.parameter_fields:
+            self.parameter_groups.append(InputGroup(name, binding.parameter_fields))
+        for parameter, unit, meaning, domain, default in binding.parameters:
+            self._parameter(parameter, unit, f"{meaning} ({whose})", domain, default)
 
     def _pose_in(self, field_frame: str):
         """The pose of a frame relative to a wind field's frame, (R, p) as expressions of the step: what a

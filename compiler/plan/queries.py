@@ -15,6 +15,7 @@ from .ir import (TWIST, VEC3, Assign, Binary, Call, Comment, Declare, Do, Elemen
 
 from .records import _ONE, _ZERO, Column, QueryPlan, check_call
 from .poses import _applied, _apply, _called, _Part, _Pose, _rotated
+from .sensor_queries import sensor_query
 
 
 class QueryPlanning:
@@ -369,10 +370,11 @@ def _checked(plan: QueryPlan, query: model.Query) -> QueryPlan:
         return plan
     status = Local("status")
     if query.points:
-        zero = (Loop(Local("count"), (Assign(Element(Local("winds"), (Local("i"),), subscript=True), Make(plan.element_type)),)), Return())
+        out = next(p.name for p in plan.parameters if p.form == "pointer")  # the results' array: winds, images
+        zero = (Loop(Local("count"), (Assign(Element(Local(out), (Local("i"),), subscript=True), Make(plan.element_type)),)), Return())
         lines = [Loop(Local("count"), tuple(Do(call) for call in calls))]
     else:
-        zero = (Return(Make(plan.return_type, (_ZERO_OF.get(query.kind, _ZERO),))),)
+        zero = (Return(Make(plan.return_type) if query.kind in _ZERO_MADE else Make(plan.return_type, (_ZERO_OF.get(query.kind, _ZERO),))),)
         lines = [Do(call) for call in calls]
     prologue = (Do(Method(status, "clear")), *lines, UnlessOk(status, zero))
     arguments = (*plan.arguments, status) if plan.arguments else ()
@@ -382,6 +384,7 @@ def _checked(plan: QueryPlan, query: model.Query) -> QueryPlan:
 
 # The zero of a query's result, by kind, when an argument is invalid (the others are vectors).
 _ZERO_OF = {"twist": Make(TWIST), "wrench": Make(T("Wrench"))}
+_ZERO_MADE = ("image",)  # kinds whose zero is their result type's default
 
 
 def _read_columns(query: str, result, kind, prefix: str, meaning: str = "") -> tuple[Column, ...]:
@@ -426,4 +429,5 @@ def _vector_columns(query: str, result, prefix: str, unit: str, what: str) -> tu
 # The planner of each family of query kinds; pose, position and orientation queries are planned by
 # _unchecked_query itself.
 QueryPlanning._FAMILIES = {"aero": QueryPlanning._aero_query, "wind": QueryPlanning._wind_query,
-                           "motion": QueryPlanning._motion_query, "wrench": QueryPlanning._wrench_query}
+                           "motion": QueryPlanning._motion_query, "wrench": QueryPlanning._wrench_query,
+                           "sensor": sensor_query}

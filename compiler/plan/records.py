@@ -217,6 +217,8 @@ class Plan:
     aeros: tuple[plan_aero.AeroBinding, ...]
     surfaces: tuple[plan_aero.SurfacePlan, ...]
     wind_data: tuple[plan_wind.WindBinding, ...]  # the gridded ones, whose data the source defines
+    sensors: tuple[plan_wind.WindBinding, ...]  # the sensors, bound as wind fields are
+    terrain_data: tuple[plan_wind.WindBinding, ...]  # the terrains on grids, whose data the source defines
     includes: tuple[str, ...]
     queries: tuple[QueryPlan, ...]
     member_blocks: tuple[MemberBlock, ...]  # base classes of the View (large worlds only)

@@ -63,7 +63,7 @@ def sources(plan, stem: str, count: int) -> tuple[SourceFile, ...]:
     units that use the data (when there is any), then each file takes the next units in order until the
     files so far hold their share of the total cost."""
     units = _all_units(plan)
-    has_data = bool(plan.wind_data or plan.aeros)
+    has_data = bool(plan.wind_data or plan.terrain_data or plan.aeros)
     def pinned_first(u: Unit) -> bool:
         return count > 1 and has_data and u.kind in USES_DATA
 

@@ -51,10 +51,12 @@ def _user_type(wind: model.Wind):
     return T("UserWindFieldWithInputs" if inputs else "UserWindField", T("user", *wind.user.type))
 
 
-def bind(wind: model.Wind, member: str, pose_of=None) -> WindBinding:
+def bind(wind: model.Wind | model.Sensor, member: str, pose_of=None, spec=None) -> WindBinding:
     """`pose_of(frame)`: (R, p), the pose of a frame relative to the field's, as expressions of the step,
-    for a parameter that names a frame (a wake's shedding frame)."""
-    spec = wind_models.spec(wind)
+    for a parameter that names a frame (a wake's shedding frame). A sensor (model.Sensor) is bound the
+    same way, by its entry `spec` (kinds/sensors.py); its type names its keyword and model."""
+    sensor = spec is not None
+    spec = spec or wind_models.spec(wind)
     params = wind.parameters
     headers = spec.headers[spec.group(params)]
     fields, columns = [], []
@@ -101,7 +103,8 @@ def bind(wind: model.Wind, member: str, pose_of=None) -> WindBinding:
                                for row in rows]
 
     initializer, statements = spec.bind(wind, value, field)
-    data_name, data = (naming.grid_data(wind.name), tuple(wind.grid.values)) if wind.grid is not None else ("", ())
+    data_name = (naming.terrain_data if sensor else naming.grid_data)(wind.name) if wind.grid is not None else ""
+    data = tuple(wind.grid.values) if wind.grid is not None else ()
     has_input = any(p.kind == "input" for p in params.values())
     has_parameter = any(p.kind == "parameter" for p in params.values())
     if spec.step is not None:  # its inputs are bound apart: the rest never runs each step
@@ -113,6 +116,7 @@ def bind(wind: model.Wind, member: str, pose_of=None) -> WindBinding:
     return WindBinding(wind.name, member, tuple(headers), wind.model, wind.frame, initializer, tuple(construction), tuple(per_step),
                        tuple(initial) + tuple(on_reset), tuple(fields), tuple(columns), tuple(parameter_fields),
                        tuple(parameter_rows), data_name, data,
+                       T("sensor", wind.keyword, wind.model) if sensor else
                        _user_type(wind) if wind.user else T("wind", wind.model, *(spec.size(wind) if spec.size else ())),
                        wind.user.header if wind.user else "",
                        tuple(spec.clear(wind, value, field)) if spec.clear is not None else (), spec.timed)

@@ -18,7 +18,7 @@ from ..diagnostics import Sink, Source, Span
 # Larger files are refused before parsing: a scenario is text written by people, and this bounds time and memory.
 MAX_BYTES = 64 * 1024 * 1024
 # The property of each declaration kind that names a file to read.
-FILE_PROPERTIES = {"wind": "file", "surface": "geometry", "wind_model": "header"}
+FILE_PROPERTIES = {"wind": "file", "surface": "geometry", "wind_model": "header", "terrain": "file"}
 
 _NOT_REGULAR = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISCHR, "a character device"),
                 (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))

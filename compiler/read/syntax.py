@@ -12,7 +12,8 @@ from ..diagnostics import Span
 from ..values import value
 
 # The words that start a declaration (checked by `resolve`; `parse` uses them to spot an indented one).
-DECLARATION_KEYWORDS = ("world", "frame", "wind", "wind_model", "aero", "surface", "query")
+DECLARATION_KEYWORDS = ("world", "frame", "wind", "wind_model", "aero", "surface", "camera", "magnetic_model", "sun", "station",
+                        "terrain", "query")
 
 
 @value

@@ -31,6 +31,7 @@ class Context:
         self.attachments = attachments  # the files the world names, by path (text, or why it cannot be read)
         self.user_models: dict = {}  # the file's wind_model declarations, resolved (model.UserWindModel), by name
         self.failed_models: set[str] = set()  # those with errors, so that their fields say so
+        self.sensors: dict[str, syntax.Declaration] = {}  # the sensor declarations by name, for the queries' 'by'
 
     def properties(self, decl: syntax.Declaration, allowed, of: str, listing: str, twice_for: str | None = None,
                    repeated: tuple[str, ...] = ()) -> tuple[dict, bool]:

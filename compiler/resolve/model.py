@@ -130,6 +130,8 @@ class Query:
     delay: float | None = None
     delay_input: bool = False
     delay_span: Span | None = None
+    sensor: str | None = None  # a sensor query's sensor ('by NAME')
+    sensor_span: Span | None = None
 
 
 @dataclass(frozen=True)
@@ -215,6 +217,24 @@ class Wind:
 
 
 @dataclass(frozen=True)
+class Sensor:
+    """`camera | magnetic_model | sun | station | terrain NAME : FRAME`: a sensor, or a source that
+    sensors measure, at FRAME's origin with FRAME's axes (kinds/sensors.py)."""
+
+    name: str
+    span: Span
+    keyword: str  # its declaration's keyword: the entry of kinds/sensors.SENSORS
+    frame: str
+    frame_span: Span
+    model: str
+    model_span: Span
+    parameters: dict[str, WindParameter]
+    index: int
+    grid: TerrainGrid | None = None
+    user: None = None  # bound as a wind field is (plan/wind.bind), never written by the user
+
+
+@dataclass(frozen=True)
 class Section:
     """One section of a lifting surface: its quarter-chord point in the aero element's coordinates [m],
     chord [m] and twist [rad, leading edge up]."""
@@ -275,6 +295,7 @@ class Model:
     aeros: tuple[Aero, ...] = ()
     surfaces: tuple[Surface, ...] = ()
     wind_models: tuple[UserWindModel, ...] = ()
+    sensors: tuple[Sensor, ...] = ()
     earth: str | None = None  # the frame winds are relative to ('earth FRAME' in the world block)
     earth_span: Span | None = None
     max_step_rate: float | None = None  # Hz: the histories of delayed queries hold their delay at this rate
@@ -282,6 +303,21 @@ class Model:
 
     def frame(self, name: str) -> Frame | None:
         return self.by_name.get(name)
+
+    def earth_of(self, frame: str) -> str | None:
+        """The frame with 'ellipsoid wgs84' that `frame` is in: itself or its nearest pose ancestor with
+        one (None in a pose cycle, which check reports)."""
+        for _ in range(len(self.frames) + 1):
+            record = self.by_name.get(frame)
+            if record is None:
+                return None
+            if record.ellipsoid is not None:
+                return frame
+            frame = record.pose_parent
+        return None
+
+    def sensor(self, name: str) -> Sensor | None:
+        return next((s for s in self.sensors if s.name == name), None)
 
     def aero(self, name: str) -> Aero | None:
         return next((a for a in self.aeros if a.name == name), None)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from . import model
 from ..read import syntax
 from ..diagnostics import Note, suggest
-from ..kinds import queries
+from ..kinds import queries, sensors
 from .context import Context, article, text
 
 
@@ -127,6 +127,10 @@ def query(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Qu
                 ok = False
             else:
                 fields.append(value.text)
+    sensor = None
+    if "by" in clauses:
+        sensor = _sensor(ctx, spec, name, *clauses["by"])
+        ok = ok and sensor is not None
     span_length = None
     if "span" in clauses and "length" in clauses:
         measured = []
@@ -186,7 +190,46 @@ def query(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Qu
         delay=delay,
         delay_input=delay_input,
         delay_span=delay_span,
+        sensor=sensor.text if sensor is not None else None,
+        sensor_span=sensor.span if sensor is not None else None,
     )
+
+
+def _either(words) -> str:
+    """'vor, tacan or vortac'."""
+    return " or ".join(words) if len(words) < 3 else ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _sensor(ctx: Context, spec, name: str, word: syntax.Word, values: list) -> syntax.Word | None:
+    """'by SENSOR': a sensor of the kind that the query reads (kinds/queries.py: QueryKind.sensor) and,
+    for a station, of a model that measures it (E411); None after an error."""
+    kind = sensors.SENSORS[spec.sensor]
+    if len(values) != 1 or not isinstance(values[0], syntax.Word):
+        ctx.sink.error("E402", f"'by' is followed by the name of one {kind.called}", values[1].span if len(values) > 1 else word.span)
+        return None
+    found = values[0]
+    decl = ctx.sensors.get(found.text)
+    if decl is None or decl.kind.text != spec.sensor:
+        same = sorted(n for n, d in ctx.sensors.items() if d.kind.text == spec.sensor)
+        hint = suggest(found.text, same)
+        if hint:
+            notes = [Note(f"did you mean '{hint}'?", ctx.sensors[hint].name.span)]
+        elif decl is not None:
+            notes = [Note(f"'{found.text}' is a {decl.kind.text}", decl.name.span)]
+        else:
+            notes = [Note(f"declare one: '{spec.sensor} NAME : FRAME' (dsl/SENSORS.md)")]
+        ctx.sink.error("E411", f"'{found.text}' is not a {kind.called} ('by' of query '{name}': {article(spec.name)} {spec.name} "
+                       f"query reads a {kind.called})", found.span, *notes)
+        return None
+    if spec.models:
+        model_word = next((p.args[0] for p in decl.properties if p.name.text == "model" and p.args), None)
+        model_name = model_word.text if isinstance(model_word, syntax.Word) else None
+        if model_name in kind.models and model_name not in spec.models:
+            ctx.sink.error("E411", f"{kind.called} '{found.text}' is a {model_name}, which gives no {spec.name}", found.span,
+                           Note(f"{article(spec.name)} {spec.name} query reads a {kind.called} of model " + _either(spec.models),
+                                decl.name.span))
+            return None
+    return found
 
 
 _DELAY_USAGE = "'delayed 0.12 s', or 'delayed input up_to 0.2 s' for a delay given at each call"

@@ -19,7 +19,7 @@ from ..read import syntax
 from .. import naming
 from ..naming import GENERATED_NAMES, MAX_SOURCES, RESERVED_WORDS
 from ..diagnostics import Note, Sink, Span, suggest
-from ..kinds import declarations, queries
+from ..kinds import declarations, queries, sensors
 from .reserved_names import GLOBALS, MACROS
 from .context import Context
 
@@ -75,7 +75,7 @@ class _Resolver:
         aeros: dict[str, syntax.Declaration] = {}
         for d in found["aero"]:
             aeros.setdefault(d.name.text, d)
-        self._generated_collisions(found["wind"], list(aeros.values()), found["surface"], found["query"])
+        self._generated_collisions(found["wind"], list(aeros.values()), found["surface"], found["query"], found["terrain"])
         if world is None:
             first = file.declarations[0].kind.span if file.declarations else Span(1, 1)
             self.sink.error("E205", "the file has no 'world NAME' declaration; it must come first", first)
@@ -100,6 +100,11 @@ class _Resolver:
         resolved_models = [m for m in resolved("wind_model", found["wind_model"]) if m is not None]
         context.user_models = {m.name: m for m in resolved_models}
         resolved_winds = resolved("wind", found["wind"])
+        # The sensors in source order, whatever their keyword (their members follow the file).
+        sensor_decls = sorted((d for keyword in sensors.SENSORS for d in found[keyword]), key=lambda d: d.name.span.key())
+        context.sensors = {d.name.text: d for d in sensor_decls}
+        resolved_sensors = [declarations.KINDS[d.kind.text].resolver(context, declarations.KINDS[d.kind.text], d, i)
+                            for i, d in enumerate(sensor_decls)]
         resolved_queries = resolved("query", [d for d in found["query"] if d.definition])
         if world is None:
             return None
@@ -116,6 +121,7 @@ class _Resolver:
             aeros=tuple(resolved_aeros),
             surfaces=tuple(s for s in resolved_surfaces if s is not None),
             wind_models=tuple(resolved_models),
+            sensors=tuple(s for s in resolved_sensors if s is not None),
             earth=earth.text if earth else None,
             earth_span=earth.span if earth else None,
             max_step_rate=block.max_step_rate,
@@ -178,13 +184,13 @@ class _Resolver:
             return False
         return True
 
-    def _generated_collisions(self, winds, aeros, surfaces, queries) -> None:
+    def _generated_collisions(self, winds, aeros, surfaces, queries, terrains) -> None:
         """The world's namespace holds identifiers made of names (`grid_W` of wind W's data, `make_aero_A` of
         aero A's factory, `sections_S` of surface S's, `q_type` of query q): a query must not be one that the
         View uses (its member function would hide it there), nor its type any of them."""
         made: dict[str, tuple[str, bool]] = {}  # identifier: (whose, used inside the View)
         for decls, what, prefix, inside in ((winds, "wind field", "grid_", True), (aeros, "aero element", "make_aero_", True),
-                                            (surfaces, "surface", "sections_", False)):
+                                            (surfaces, "surface", "sections_", False), (terrains, "terrain", "terrain_", True)):
             for d in decls:
                 made.setdefault(prefix + d.name.text, (f"{what} '{d.name.text}'", inside))
         for d in queries:

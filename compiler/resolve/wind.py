@@ -43,39 +43,10 @@ def wind(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Win
             notes = [Note("its 'wind_model' declaration has errors (above)")]
         ctx.sink.error("E320", f"unknown wind model '{kind.text}'", kind.span, *notes)
         return None
-    parameters: dict[str, model.WindParameter] = {}
-    for key, prop in props.items():
-        parameter = spec.parameter(key)
-        if parameter is None:
-            hint = suggest(key, [p.name for p in spec.parameters])
-            notes = [Note(f"did you mean '{hint}'?")] if hint else [Note(f"the parameters of {spec.name} are " + ", ".join(p.name for p in spec.parameters))]
-            ctx.sink.error("E322", f"'{key}' is not a parameter of the {spec.name} model", prop.name.span, *notes)
-            ok = False
-            continue
-        value = _wind_parameter(ctx, prop, parameter, name)
-        if value is None:
-            ok = False
-            continue
-        parameters[key] = value
-    given = set(parameters) | {k for k in props if spec.parameter(k)}
-    optional = set(spec.optional())
-    complete = [g for g in spec.groups if set(g) <= given]
-    if not complete:
-        closest = min(spec.groups, key=lambda g: len(set(g) - given))
-        missing = [p for p in closest if p not in given]
-        alternatives = " or ".join("(" + ", ".join(g) + ")" for g in spec.groups)
-        ctx.sink.error("E321", f"wind '{name}' ({spec.name}) needs " + ", ".join(f"'{m}'" for m in missing), decl.name.span,
-                        Note(f"the {spec.name} model is defined by {alternatives}"))
+    parameters = model_parameters(ctx, decl, props, spec, f"wind '{name}'")
+    if parameters is None:
         return None
-    extra = sorted(given - set(complete[0]) - optional, key=lambda k: props[k].name.span.key())
-    if extra:
-        ctx.sink.error("E322", f"'{extra[0]}' does not go with ({', '.join(complete[0])}) in wind '{name}'", props[extra[0]].name.span,
-                        Note("give exactly one of " + " or ".join("(" + ", ".join(g) + ")" for g in spec.groups)))
-        return None
-    for parameter in spec.parameters:  # the defaults of the optional parameters not given
-        if parameter.default is not None and parameter.name not in given:
-            parameters[parameter.name] = model.WindParameter(parameter.name, "constant", parameter.default, None, decl.name.span,
-                                                             decl.name.span)
+    ok = ok and all(k in parameters for k in props)
     if "points" in parameters and spec.parameter("points").shape == "integers" and parameters["points"].values is not None:
         nodes = math.prod(int(v) for v in parameters["points"].values)
         if nodes > 2**24:
@@ -104,6 +75,48 @@ def wind(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.Win
         return None
     return model.Wind(name, decl.name.span, decl.parent.text, decl.parent.span, spec.name, kind.span, parameters, index, grid, user)
 
+
+def model_parameters(ctx: Context, decl: syntax.Declaration, props: dict, spec, owner: str):
+    """The parameters of a declaration bound to a model entry (a wind field's, a sensor's), each checked
+    against the entry, with the defaults of the optional ones not given: None after an error that
+    drops the declaration (an incomplete or mixed set); the parameters that are themselves wrong are
+    reported and left out (the caller drops the declaration). `owner`: "wind 'W'", for messages."""
+    parameters: dict[str, model.WindParameter] = {}
+    for key, prop in props.items():
+        parameter = spec.parameter(key)
+        if parameter is None:
+            hint = suggest(key, [p.name for p in spec.parameters])
+            listed = ", ".join(p.name for p in spec.parameters)
+            notes = ([Note(f"did you mean '{hint}'?")] if hint else [Note(f"the parameters of {spec.name} are {listed}")] if listed
+                     else [Note(f"the {spec.name} model has no parameters")])
+            ctx.sink.error("E322", f"'{key}' is not a parameter of the {spec.name} model", prop.name.span, *notes)
+            continue
+        value = _wind_parameter(ctx, prop, parameter, owner)
+        if value is None:
+            continue
+        parameters[key] = value
+    given = set(parameters) | {k for k in props if spec.parameter(k)}
+    optional = set(spec.optional())
+    complete = [g for g in spec.groups if set(g) <= given]
+    if not complete:
+        closest = min(spec.groups, key=lambda g: len(set(g) - given))
+        missing = [p for p in closest if p not in given]
+        alternatives = " or ".join("(" + ", ".join(g) + ")" for g in spec.groups)
+        ctx.sink.error("E321", f"{owner} ({spec.name}) needs " + ", ".join(f"'{m}'" for m in missing), decl.name.span,
+                        Note(f"the {spec.name} model is defined by {alternatives}"))
+        return None
+    extra = sorted(given - set(complete[0]) - optional, key=lambda k: props[k].name.span.key())
+    if extra:
+        ctx.sink.error("E322", f"'{extra[0]}' does not go with ({', '.join(complete[0])}) in {owner}", props[extra[0]].name.span,
+                        Note("give exactly one of " + " or ".join("(" + ", ".join(g) + ")" for g in spec.groups)))
+        return None
+    for parameter in spec.parameters:  # the defaults of the optional parameters not given
+        if parameter.default is not None and parameter.name not in given:
+            parameters[parameter.name] = model.WindParameter(parameter.name, "constant", parameter.default, None, decl.name.span,
+                                                             decl.name.span)
+    return parameters
+
+
 MAX_WAKE_NODES = 100_000  # 20 MB of nodes, and a sum over 200,000 segments for each point
 
 
@@ -116,7 +129,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         return None
     if isinstance(first, syntax.Word) and first.text == "input":
         if not parameter.input:
-            ctx.sink.error("E311", f"'{key}' of wind '{wind}' is a constant; it cannot be an input", first.span)
+            ctx.sink.error("E311", f"'{key}' of {wind} is a constant; it cannot be an input", first.span)
             return None
         if len(args) > 1:
             ctx.sink.error("E311", f"unexpected '{text(args[1])}' after 'input'", args[1].span)
@@ -125,7 +138,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
     if isinstance(first, syntax.Word) and first.text == "parameter":
         # A run-time parameter: fixed during a run, chosen per run (World::reset), its default after the word.
         if parameter.shape in ("word", "file") or parameter.fixed:
-            ctx.sink.error("E311", f"'{key}' of wind '{wind}' is chosen at compile time; it cannot be a parameter", first.span)
+            ctx.sink.error("E311", f"'{key}' of {wind} is chosen at compile time; it cannot be a parameter", first.span)
             return None
         if len(args) == 1:
             ctx.sink.error("E311", f"'parameter' needs the default after it, e.g. '{key} parameter {_example(parameter)}'", first.span)
@@ -141,7 +154,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         if len(args) != 1 or not isinstance(first, syntax.Word):
             ctx.sink.error("E311", f"'{key}' names one frame: {parameter.meaning}", first.span)
             return None
-        if not ctx.frame_ref(first, f"'{key}' of wind '{wind}'"):
+        if not ctx.frame_ref(first, f"'{key}' of {wind}"):
             return None
         return model.WindParameter(key, "frame", None, first.text, prop.name.span, first.span)
     if parameter.shape == "word":
@@ -169,7 +182,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         return model.WindParameter(key, "constant", tuple(e.number.value for e in numbers), None, prop.name.span, first.span)
     if parameter.shape == "vector":
         components = (("x", parameter.unit), ("y", parameter.unit), ("z", parameter.unit))
-        values = ctx.values(list(args), prop.name, components, f"{key} of wind '{wind}'", allow_input=False)
+        values = ctx.values(list(args), prop.name, components, f"{key} of {wind}", allow_input=False)
         if values is False or not _in_domain(ctx, values, parameter, key, first.span):
             return None
         return model.WindParameter(key, "constant", values, None, prop.name.span, first.span)

@@ -19,12 +19,13 @@ from pathlib import Path
 import pytest
 
 from conftest import CXX98, ROOT, run_cli
-from compiler.kinds import domains, wind_models
+from compiler.kinds import domains, sensors, wind_models
 from compiler.resolve import aero as resolve_aero
 from compiler.kinds import declarations, queries
 from compiler.kinds.units import UNITS
 
 GRID = ROOT / "examples" / "airfield_wind.grid"
+TERRAIN_GRID = "minimal.terrain"
 
 # The frames every minimal world has: a WGS-84 Earth (winds are relative to it), a moving body with a
 # twist, a fixed child of it, one steady wind, one aero element with one surface.
@@ -76,7 +77,49 @@ QUERY = {
     "mean_wind": "mean_wind of X in B",
     "circulation": "circulation of S",
     "angle_of_attack": "angle_of_attack of S",
+    "image": "image of A by C",
+    "magnetic_field": "magnetic_field of B in A by M",
+    "sun_direction": "sun_direction of B in A by N",
+    "sun_angle": "sun_angle of B by N",
+    "radial": "radial of A by V",
+    "slant_range": "slant_range of A by V",
+    "localizer_deviation": "localizer_deviation of A by L",
+    "glide_slope_deviation": "glide_slope_deviation of A by G",
+    "height_above_terrain": "height_above_terrain of B by T",
+    "terrain_range": "terrain_range of B by T",
 }
+# The sensors that the queries above read: one of each kind, its simplest model.
+SENSORS = """
+camera C : B
+    model  brown_conrady
+    fx     800 px
+    fy     800 px
+    cx     320 px
+    cy     240 px
+    width  640 px
+    height 480 px
+
+magnetic_model M : E
+    model        wmm2025
+    decimal_year 2027.5
+
+sun N : E
+    model almanac
+    utc   1.8e9 s
+
+station V : B
+    model vortac
+
+station L : B
+    model localizer
+
+station G : B
+    model glide_slope
+
+terrain T : B
+    model  plane
+    height -100 m
+"""
 # The value of each optional clause of a query.
 CLAUSE = {
     "at": ("at cartesian input", "at spherical (1 m, 10 deg, 20 deg)", "at points"),
@@ -106,6 +149,7 @@ AERO_OPTIONS = {
     "shape": [(None, AERO_DEFAULT[1] + "    shape input\n")],
 }
 SECTIONS = "worldc-sections 1\nunits m deg\n0 -5 0 1 0\n0 5 0 1 0\n"
+TERRAIN = "worldc-terrain-grid 1\naxes local\norigin 0 0\nspacing 10 10\nsize 2 2\n1\n2\n3\n4\n"
 
 
 def _constant(parameter: wind_models.Parameter) -> str:
@@ -116,7 +160,7 @@ def _constant(parameter: wind_models.Parameter) -> str:
     if parameter.shape == "integers":  # a turbulence field's grid, its smallest
         return "(4, 4, 4)"
     if parameter.shape == "file":
-        return f'"{GRID.name}"'
+        return f'"{TERRAIN_GRID if parameter.meaning.startswith("the terrain") else GRID.name}"'
     if parameter.shape == "frame":  # a wake shed by the moving frame A
         return "A"
     unit = "" if parameter.unit == "dimensionless" else " " + next(iter(UNITS[parameter.unit]))
@@ -124,6 +168,9 @@ def _constant(parameter: wind_models.Parameter) -> str:
     # 2 (in the kind's first unit), or at most 0.5 where the run-time domain ends below 2
     small = parameter.domain and domains.DOMAINS[parameter.domain].high < 2
     inside = f"{min(0.5, domains.DOMAINS[parameter.domain].high):g}" if small else "2"  # F_g <= 1, exceedance <= 0.2
+    domain = domains.DOMAINS.get(parameter.domain)
+    if domain is not None and not small and not domain.contains(2.0):  # a date of the magnetic model
+        inside = f"{(domain.low + domain.high) / 2:g}"
     value = ("(0, 0, -1)" if direction else "(1, 2, 3)") if parameter.shape == "vector" else inside
     return value + unit
 
@@ -138,6 +185,20 @@ def _wind_variants():
                 lines = [f"wind V : B", f"    model {spec.name}"]
                 lines += [f"    {p} " + ("input" if p == chosen else _constant(spec.parameter(p))) for p in group]
                 yield f"wind-{spec.name}-{index}-{chosen or 'constant'}", "\n".join(lines) + "\n"
+
+
+def _sensor_variants():
+    """(id, sensor declaration) for each sensor kind, each model and alternative set, and each input-able
+    parameter of it as an input alone (and all of them constant), every optional parameter given."""
+    for keyword, kind in sensors.SENSORS.items():
+        frame = "E" if kind.earth else "B"
+        for spec in kind.models.values():
+            for index, group in enumerate(spec.groups):
+                given = tuple(group) + spec.optional()
+                for chosen in [None] + [p for p in given if spec.parameter(p).input]:
+                    lines = [f"{keyword} Z : {frame}", f"    model {spec.name}"]
+                    lines += [f"    {p} " + ("input" if p == chosen else _constant(spec.parameter(p))) for p in given]
+                    yield f"sensor-{keyword}-{spec.name}-{index}-{chosen or 'constant'}", "\n".join(lines) + "\n"
 
 
 def _query_variants():
@@ -161,8 +222,11 @@ def _worlds() -> list[tuple[str, str]]:
     worlds = []
     for ident, wind in _wind_variants():
         worlds.append((ident, "\n" + wind))
+    for ident, sensor in _sensor_variants():
+        worlds.append((ident, "\n" + sensor))
     for ident, query in _query_variants():
-        worlds.append((ident, STEADY + AERO.format(aero=AERO_DEFAULT[0], surface=AERO_DEFAULT[1]) + f"\nquery q = {query}\n"))
+        sensed = SENSORS if queries.KINDS[query.split(" ")[0]].sensor else ""
+        worlds.append((ident, STEADY + AERO.format(aero=AERO_DEFAULT[0], surface=AERO_DEFAULT[1]) + sensed + f"\nquery q = {query}\n"))
     for prop, examples in AERO_OPTIONS.items():
         for k, (aero, surface) in enumerate(examples):
             text = AERO.format(aero=aero or AERO_DEFAULT[0], surface=surface or AERO_DEFAULT[1])
@@ -181,6 +245,10 @@ def test_every_registry_entry_has_a_minimal_world():
         for index, group in enumerate(spec.groups):
             assert f"wind-{spec.name}-{index}-constant" in ids
             assert all(f"wind-{spec.name}-{index}-{p}" in ids for p in group if spec.parameter(p).input)
+    for keyword, kind in sensors.SENSORS.items():
+        for spec in kind.models.values():
+            for index, group in enumerate(spec.groups):
+                assert f"sensor-{keyword}-{spec.name}-{index}-constant" in ids
     assert set(QUERY) == set(queries.KINDS)
     for kind, spec in queries.KINDS.items():
         assert all(f"query-{kind}-as-{r}" in ids for r in spec.representations if "as" in spec.allowed)
@@ -195,6 +263,7 @@ def built(tmp_path_factory) -> dict[str, Path]:
     root = tmp_path_factory.mktemp("minimal")
     (root / GRID.name).write_text(GRID.read_text())
     (root / "minimal.sections").write_text(SECTIONS)
+    (root / TERRAIN_GRID).write_text(TERRAIN)
     out = {}
     for ident, text in WORLDS:
         path = root / f"{ident}.world"

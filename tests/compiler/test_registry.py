@@ -26,7 +26,7 @@ from compiler.kinds.base import Reader
 
 DSL = ROOT / "dsl"
 REFERENCE = (DSL / "REFERENCE.md").read_text(encoding="utf-8")
-QUERY_DOCS = REFERENCE + (DSL / "MOTION-AND-WIND.md").read_text(encoding="utf-8") + (DSL / "AERODYNAMICS.md").read_text(encoding="utf-8")
+QUERY_DOCS = REFERENCE + "".join((DSL / part).read_text(encoding="utf-8") for part in ("MOTION-AND-WIND.md", "AERODYNAMICS.md", "SENSORS.md"))
 
 
 def _table(heading: str) -> list[list[str]]:
