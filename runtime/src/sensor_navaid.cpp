@@ -12,14 +12,15 @@ namespace sensors {
 
 namespace {
 
-const double two_pi = 2 * pi;
+// Named after the sensor: the runtime may be one unity unit (its sources share no file-scope name).
+const double navaid_two_pi = 2 * pi;
 
 // angle wrapped to [0, 2 pi): fmod keeps the sign of its argument, and a tiny negative remainder
 // plus 2 pi rounds to 2 pi itself, which belongs to 0.
-double wrap_two_pi(double angle) {
-  double a = std::fmod(angle, two_pi);
-  if (a < 0) a += two_pi;
-  return a < two_pi ? a : 0.0;
+double navaid_wrap(double angle) {
+  double a = std::fmod(angle, navaid_two_pi);
+  if (a < 0) a += navaid_two_pi;
+  return a < navaid_two_pi ? a : 0.0;
 }
 
 }  // namespace
@@ -35,14 +36,14 @@ double Station::azimuth(const Vec3& station_ecef, const Vec3& point_ecef) const 
   const double sphi = std::sin(g.latitude), cphi = std::cos(g.latitude);
   const double slam = std::sin(g.longitude), clam = std::cos(g.longitude);
   const Vec3 d = point_ecef - station_ecef;
-  // The north and east rows of R_ned_ecef (geodesy.hpp, rotation_ecef_from_ned); down is not needed.
+  // The north and east rows of R_ned_ecef (geodesy.hpp, rotation_ecef_from_ned); no down.
   const double north = -sphi * clam * d(0) - sphi * slam * d(1) + cphi * d(2);
   const double east = -slam * d(0) + clam * d(1);
-  return wrap_two_pi(std::atan2(east, north));
+  return navaid_wrap(std::atan2(east, north));
 }
 
 double Station::radial(const Vec3& station_ecef, const Vec3& point_ecef) const {
-  return wrap_two_pi(azimuth(station_ecef, point_ecef) - variation_);
+  return navaid_wrap(azimuth(station_ecef, point_ecef) - variation_);
 }
 
 double Station::slant_range(const Vec3& station_ecef, const Vec3& point_ecef) const {

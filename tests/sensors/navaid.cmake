@@ -4,7 +4,8 @@
 add_executable(worldc_sensor_navaid_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_navaid.cpp)
 set_target_properties(worldc_sensor_navaid_tests PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_link_libraries(worldc_sensor_navaid_tests PRIVATE worldc_runtime GTest::gtest GTest::gtest_main)
+target_link_libraries(worldc_sensor_navaid_tests PRIVATE
+  worldc_runtime GTest::gtest GTest::gtest_main)
 target_compile_options(worldc_sensor_navaid_tests PRIVATE -Wall -Wextra -Werror)
 worldc_use_test_pch(worldc_sensor_navaid_tests)
 gtest_discover_tests(worldc_sensor_navaid_tests TEST_PREFIX "sensors." DISCOVERY_TIMEOUT 30)

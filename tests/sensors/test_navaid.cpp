@@ -22,13 +22,13 @@ const double kNavaidPi = 3.14159265358979323846;
 const double kNavaidDeg = kNavaidPi / 180.0;
 const double kNavaidEps = std::numeric_limits<double>::epsilon();
 
-Geodetic geodetic(double latitude_deg, double longitude_deg, double height) {
+Geodetic navaid_geodetic(double latitude_deg, double longitude_deg, double height) {
   Geodetic g = {latitude_deg * kNavaidDeg, longitude_deg * kNavaidDeg, height};
   return g;
 }
 
 /// The ECEF position of a point at the offset (north, east, down) [m] in the NED frame at g.
-Vec3 at_ned_offset(const Geodetic& g, const Vec3& ned) {
+Vec3 navaid_at_ned_offset(const Geodetic& g, const Vec3& ned) {
   Vec3 p;
   Mat3 R_ecef_ned;
   worldc::ned_frame_at(g, p, R_ecef_ned);
@@ -36,7 +36,7 @@ Vec3 at_ned_offset(const Geodetic& g, const Vec3& ned) {
 }
 
 /// The difference a - b of two angles, wrapped to (-pi, pi].
-double angle_difference(double a, double b) {
+double navaid_angle_difference(double a, double b) {
   double d = std::fmod(a - b, 2 * kNavaidPi);
   if (d > kNavaidPi) d -= 2 * kNavaidPi;
   if (d <= -kNavaidPi) d += 2 * kNavaidPi;
@@ -69,10 +69,10 @@ TEST(Navaid, CardinalDirectionsOnTheEquator) {
 // radial 360 deg - variation; a west variation the other way.
 TEST(Navaid, VariationIsSubtracted) {
   Station station;
-  const Geodetic g = geodetic(47.3, 8.5, 420.0);
+  const Geodetic g = navaid_geodetic(47.3, 8.5, 420.0);
   const Vec3 s = worldc::ecef_from_geodetic(g);
-  const Vec3 north = at_ned_offset(g, Vec3(20000.0, 0.0, 0.0));
-  const Vec3 east = at_ned_offset(g, Vec3(0.0, 20000.0, 0.0));
+  const Vec3 north = navaid_at_ned_offset(g, Vec3(20000.0, 0.0, 0.0));
+  const Vec3 east = navaid_at_ned_offset(g, Vec3(0.0, 20000.0, 0.0));
   const double tolerance = 8 * kNavaidEps * worldc::wgs84::a / 20000.0;  // ECEF rounding / distance
   station.set_variation(10 * kNavaidDeg);
   EXPECT_NEAR(station.radial(s, north), 350 * kNavaidDeg, tolerance);
@@ -95,14 +95,14 @@ TEST(Navaid, AzimuthIsTheStationsNedAzimuth) {
   for (double latitude : latitudes) {
     for (const double* o : offsets) {
       for (double height : {-50.0, 900.0, 11000.0}) {
-        const Geodetic g = geodetic(latitude, -123.4, height);
+        const Geodetic g = navaid_geodetic(latitude, -123.4, height);
         const Vec3 s = worldc::ecef_from_geodetic(g);
-        const Vec3 p = at_ned_offset(g, Vec3(o[0], o[1], o[2]));
+        const Vec3 p = navaid_at_ned_offset(g, Vec3(o[0], o[1], o[2]));
         double expected = std::atan2(o[1], o[0]);
         if (expected < 0) expected += 2 * kNavaidPi;
         // The rounding of |p| ~ 6.4e6 m (1e-9 m) over the horizontal distance, and of the normal.
         const double tolerance = 8 * kNavaidEps * (worldc::wgs84::a + std::fabs(o[2])) / std::hypot(o[0], o[1]);
-        EXPECT_NEAR(angle_difference(station.azimuth(s, p), expected), 0.0, tolerance)
+        EXPECT_NEAR(navaid_angle_difference(station.azimuth(s, p), expected), 0.0, tolerance)
             << "latitude " << latitude << " offset " << o[0] << " " << o[1] << " " << o[2] << " height "
             << height;
       }
@@ -113,9 +113,9 @@ TEST(Navaid, AzimuthIsTheStationsNedAzimuth) {
 // Air-to-air TACAN: the station moves; the bearing is in the NED of where it is now.
 TEST(Navaid, MovingStation) {
   const Station station;
-  const Geodetic here = geodetic(10.0, 20.0, 9000.0), there = geodetic(10.5, 20.0, 9000.0);
+  const Geodetic here = navaid_geodetic(10.0, 20.0, 9000.0), there = navaid_geodetic(10.5, 20.0, 9000.0);
   const Vec3 tanker = worldc::ecef_from_geodetic(there);
-  const Vec3 receiver = at_ned_offset(there, Vec3(0.0, 30000.0, 0.0));
+  const Vec3 receiver = navaid_at_ned_offset(there, Vec3(0.0, 30000.0, 0.0));
   EXPECT_NEAR(station.radial(tanker, receiver), kNavaidPi / 2, 8 * kNavaidEps * worldc::wgs84::a / 30000.0);
   EXPECT_NEAR(station.slant_range(tanker, receiver), 30000.0, 1e-8);
   // The same receiver seen from the tanker's earlier position, half a degree (55 km) south.
@@ -123,7 +123,7 @@ TEST(Navaid, MovingStation) {
   EXPECT_NEAR(from_here, std::atan2(30000.0, 55300.0), 0.01);
   // From a point 10 km east of `there`, the receiver is not due east in that point's NED: the
   // meridians converge by 10 km / N tan(phi) = 2.9e-4 rad, and the bearing is that of the NED there.
-  const Vec3 east_of_there = at_ned_offset(there, Vec3(0.0, 10000.0, 0.0));
+  const Vec3 east_of_there = navaid_at_ned_offset(there, Vec3(0.0, 10000.0, 0.0));
   const double convergence = 10000.0 / worldc::prime_vertical_radius(there.latitude) * std::tan(there.latitude);
   EXPECT_NEAR(station.radial(east_of_there, receiver), kNavaidPi / 2 + convergence, 2e-6);
 }
@@ -140,13 +140,13 @@ TEST(Navaid, NorthPole) {
 // On the station's normal (overhead or below) north = east = 0: azimuth 0, radial -variation.
 TEST(Navaid, PointOnTheNormal) {
   Station station;
-  const Geodetic g = geodetic(-33.9, 151.2, 6.0);
+  const Geodetic g = navaid_geodetic(-33.9, 151.2, 6.0);
   const Vec3 s = worldc::ecef_from_geodetic(g);
   EXPECT_EQ(station.azimuth(s, s), 0.0);
   station.set_variation(12.5 * kNavaidDeg);
   EXPECT_DOUBLE_EQ(station.radial(s, s), 2 * kNavaidPi - 12.5 * kNavaidDeg);
   // 10 km overhead: north and east are rounding, the result is still an angle of [0, 2 pi).
-  const double r = station.radial(s, at_ned_offset(g, Vec3(0.0, 0.0, -10000.0)));
+  const double r = station.radial(s, navaid_at_ned_offset(g, Vec3(0.0, 0.0, -10000.0)));
   EXPECT_GE(r, 0.0);
   EXPECT_LT(r, 2 * kNavaidPi);
 }
@@ -168,7 +168,7 @@ TEST(Navaid, WrapsToZeroTwoPi) {
       const double r = station.radial(s, p);
       EXPECT_GE(r, 0.0) << variation;
       EXPECT_LT(r, 2 * kNavaidPi) << variation;
-      EXPECT_NEAR(angle_difference(r, station.azimuth(s, p) - variation), 0.0, 1e-13) << variation;
+      EXPECT_NEAR(navaid_angle_difference(r, station.azimuth(s, p) - variation), 0.0, 1e-13) << variation;
     }
   }
 }
@@ -183,8 +183,8 @@ TEST(Navaid, SlantRange) {
   EXPECT_EQ(station.slant_range(a, b), station.slant_range(b, a));
   EXPECT_NEAR(station.slant_range(a, b), (b - a).norm(), 4 * kNavaidEps * (b - a).norm());
   // DME reads the slant, not the ground distance: 10 km overhead is 10 km.
-  const Geodetic g = geodetic(51.47, -0.45, 25.0);
-  EXPECT_NEAR(station.slant_range(worldc::ecef_from_geodetic(g), at_ned_offset(g, Vec3(0.0, 0.0, -10000.0))),
+  const Geodetic g = navaid_geodetic(51.47, -0.45, 25.0);
+  EXPECT_NEAR(station.slant_range(worldc::ecef_from_geodetic(g), navaid_at_ned_offset(g, Vec3(0.0, 0.0, -10000.0))),
               10000.0, 1e-8);
 }
 

@@ -56,8 +56,8 @@
  * today).
  *
  * Accuracy (tests/sensors/check_navaid.py, against numpy's exact NED azimuth and GeographicLib's
- * geodesics): the radial within the rounding of the ECEF positions (a few 1e-9 m over the horizontal
- * distance), the range and the ILS angles within a few ulps.
+ * geodesics): the radial within the rounding of the ECEF positions (a few 1e-9 m over the
+ * horizontal distance), the range and the ILS angles within a few ulps.
  *
  * Allocation-free, no static state, no exceptions; the methods are const.
  **********************************************************************/
