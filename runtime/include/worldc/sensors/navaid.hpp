@@ -43,8 +43,8 @@
  * aircraft), so it is 0 on the course line, +-pi/2 abeam the antenna, and near +-pi behind it
  * (the back course, x > 0, where the real sense reverses: not treated specially here).  The
  * glide-slope angle is the elevation above the antenna's horizontal plane, minus the glide angle.
- * At the antenna itself (x = y = 0) both are atan2 of zeros: the localizer gives 0 (pi for x > 0),
- * the glide slope +-pi/2 - angle straight above or below, -angle at the origin.
+ * On the antenna's vertical (x = y = 0, atan2 of zeros) the localizer gives 0 (for x = -0 too),
+ * the glide slope +-pi/2 - angle straight above or below, -angle at the antenna itself.
  *
  * Not modelled: these are the geometric angles that the antenna patterns encode, nothing of the
  * radio: no difference in depth of modulation (DDM) nor its linear course width, no scalloping,
@@ -55,9 +55,10 @@
  * station (a VOR is aligned once, so its variation is the one of its last survey, not of the WMM
  * today).
  *
- * Accuracy (tests/sensors/check_navaid.py, against numpy's exact NED azimuth and GeographicLib's
- * geodesics): the radial within the rounding of the ECEF positions (a few 1e-9 m over the
- * horizontal distance), the range and the ILS angles within a few ulps.
+ * Accuracy (tests/sensors/check_navaid.py, 600 random cases): the radial within 8.9e-16 rad of
+ * numpy's exact NED azimuth (the bound is the rounding of the components, a few eps of the offset
+ * over the horizontal distance) and within 7.7e-6 rad of GeographicLib's geodesic azimuth (the
+ * difference above); the slant range within 5.8e-11 m, the ILS angles within 4.4e-16 rad of numpy.
  *
  * Allocation-free, no static state, no exceptions; the methods are const.
  **********************************************************************/
