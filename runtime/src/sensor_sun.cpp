@@ -32,8 +32,8 @@ SunSeen seen_in(const Vec3& u, const Mat3& R_ecef_ned) {
   s.elevation = std::atan2(-ned(2), hypot2(ned(0), ned(1)));
   double az = std::atan2(ned(1), ned(0));  // (-pi, pi]
   if (az < 0) az += 2 * pi;
-  // -tiny + 2 pi rounds to 2 pi, which is outside [0, 2 pi).
-  s.azimuth = az < 2 * pi ? az : 0.0;
+  // -tiny + 2 pi rounds to 2 pi, which is outside [0, 2 pi); NaN stays NaN.
+  s.azimuth = az >= 2 * pi ? 0.0 : az;
   return s;
 }
 

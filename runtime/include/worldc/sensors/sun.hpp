@@ -39,20 +39,22 @@
  * The mean sidereal time, not the apparent one, on purpose: lambda has no
  * nutation, so it is a longitude from the mean equinox, and the hour angle
  * GMST - alpha_mean equals GAST - alpha_apparent to within the nutation's
- * small effect on the declination (under 0.003 deg).  Polar motion is
- * neglected (under 0.5 arcsec).  seen_from (cheap: no trigonometry of the
- * time) takes the direction from the point, position - p: the parallax,
- * up to 8.8 arcsec (0.0024 deg) on the ground, is modelled.
+ * small effect on the declination (under 0.003 deg); measured, adding the
+ * equation of the equinoxes makes the worst error 0.0135 deg, not 0.0108.
+ * Polar motion is neglected (under 0.5 arcsec).  seen_from (cheap: no
+ * trigonometry of the time) takes the direction from the point, position -
+ * p: the parallax, up to 8.8 arcsec (0.0024 deg) on the ground, is modelled.
  *
  * Accuracy claimed between 1950 and 2050 (sun_valid_from, sun_valid_until):
  * the direction within 0.02 deg of the true (apparent, topocentric) one, the
  * Almanac's 0.01 deg in alpha and in delta (at most 0.0142 deg together)
  * plus 0.004 deg from UT1 = UTC (|UT1 - UTC| < 0.9 s) plus the neglected
- * polar motion, diurnal aberration and TT - UT (0.0003, 0.0001 and 0.001
+ * polar motion, diurnal aberration and TT - UT (0.00015, 0.0001 and 0.001
  * deg).  Elevation within the same, azimuth within it divided by
  * cos(elevation).  Distance within 1e-4 au (the Moon moves the Earth by
  * 4700 km about their barycentre).  Measured against astropy (see
- * docs/sensor-sun.md and tests/sensors/check_sun.py): under 0.006 deg.
+ * docs/sensor-sun.md and tests/sensors/check_sun.py): within 0.011 deg
+ * (mean 0.003 deg), elevation within 0.009 deg, distance within 7.5e-5 au.
  * Outside 1950-2050 the formulas still give a result, degrading slowly
  * (within_validity() says which).
  *
