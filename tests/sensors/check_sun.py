@@ -15,15 +15,21 @@ Tolerances, from the accuracy the header claims: the Almanac's low-precision for
 delta within 0.01 deg each (within 0.0142 deg together), UT1 = UTC adds up to 0.004 deg (0.9 s of the
 Earth's rotation), the neglected polar motion, diurnal aberration and TT - UT 0.0014 deg together:
 0.02 deg for the directions and the elevation, and for the azimuth times cos(elevation) (the azimuth
-itself is ill-conditioned near the zenith). Distance: 1e-4 au (the Earth's motion about the
-Earth-Moon barycentre, 4700 km = 3.1e-5 au, and the planets' perturbations are not in the formula).
+itself is ill-conditioned near the zenith). Distance: 1e-4 au, what the formula leaves out added
+up: the Earth's motion about the Earth-Moon barycentre (4700 km = 3.1e-5 au), the planets'
+perturbations (Venus and Jupiter, about 3e-5 au), the eccentricity's drift over 50 years from 2000
+(4.2e-5 per century: 2.1e-5 au) and the rounded and truncated terms (under 5e-6 au).
 
-UT1 in the reference: astropy works offline (no download): its bundled IERS-B table gives UT1 - UTC
-and the polar motion from 1962 to the table's end; outside it (1950-1962, and after the table's last
-date) iers_degraded_accuracy = "ignore" makes astropy hold the table's first or last values, i.e.
-some |UT1 - UTC| < 0.9 s, as the real one is. The warnings silenced, each deliberately: astropy's
-IERS range warning (that), and ERFA's "dubious year" (UTC before 1960 and after the leap-second
-table's end has no defined leap seconds; it moves the sun by far less than the tolerance).
+UT1 in the reference: astropy works offline (auto_download = False): its bundled IERS-B table gives
+UT1 - UTC and the polar motion from 1962 to the table's end (2022-11-29 in Debian 12's astropy 5.2.1);
+outside it (1950-1962, and after the table's last date) iers_degraded_accuracy = "ignore" makes
+astropy hold the table's first or last UT1 - UTC (some |UT1 - UTC| < 0.9 s, as the real one is) and
+take the 50-year mean polar motion. So within the table the comparison measures the model's UT1 =
+UTC too; outside it, an error of the same size. The warnings silenced, each deliberately: ERFA's
+"dubious year" (UTC before 1960, and after the leap-second file's end, has no defined leap seconds;
+TT - UTC then moves the sun by far less than the tolerance), astropy's IERSStaleWarning (the bundled
+leap-second file has expired; no leap second has been added since 2017) and its notice that the
+polar motion defaults to the 50-year mean (above).
 """
 
 import argparse
@@ -80,6 +86,8 @@ def main():
     import astropy.units as u
     from astropy.coordinates import AltAz, EarthLocation, ITRS, get_sun
     from astropy.time import Time
+    from astropy.utils.exceptions import AstropyWarning
+    from astropy.utils.iers import IERSStaleWarning
     from erfa import ErfaWarning
 
     t, lat, lon, h = make_cases(np.random.default_rng(SEED))
@@ -92,6 +100,8 @@ def main():
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ErfaWarning)
+        warnings.simplefilter("ignore", IERSStaleWarning)
+        warnings.filterwarnings("ignore", "Tried to get polar motions", AstropyWarning)
         time = Time(t, format="unix", scale="utc")
         sun = get_sun(time)
         geo = sun.transform_to(ITRS(obstime=time)).cartesian.xyz.to_value(u.m)
