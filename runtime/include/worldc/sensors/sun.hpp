@@ -53,8 +53,9 @@
  * deg).  Elevation within the same, azimuth within it divided by
  * cos(elevation).  Distance within 1e-4 au (the Moon moves the Earth by
  * 4700 km about their barycentre).  Measured against astropy (see
- * docs/sensor-sun.md and tests/sensors/check_sun.py): within 0.011 deg
- * (mean 0.003 deg), elevation within 0.009 deg, distance within 7.5e-5 au.
+ * docs/sensor-sun.md and tests/sensors/check_sun.py, 5000 cases): the
+ * direction within 0.011 deg (mean 0.003 deg), the elevation within 0.0101
+ * deg, the distance within 8.7e-5 au.
  * Outside 1950-2050 the formulas still give a result, degrading slowly
  * (within_validity() says which).
  *
