@@ -75,18 +75,19 @@ MagneticElements MagneticModel::field(const Vec3& p, double latitude, double lon
       cm = c;
       um1 = um;
       um *= u;
-      // Schmidt: P_1^1 = u, P_m^m = sqrt((2m - 1) / 2m) u P_(m-1)^(m-1) for m >= 2.
-      if (m > 1) Rmm *= std::sqrt((2.0 * m - 1) / (2.0 * m));
+      // Schmidt: P_1^1 = u, P_m^m = sqrt((2m - 1) / 2m) u P_(m-1)^(m-1) for m >= 2 (the table's
+      // sectoral factor, 1 for m = 1).
+      Rmm *= wmm2025::sectoral[m];
     }
     // R_n^m and dR_n^m/dt along n, from n = m: R, dR at n - 1 and n - 2.
     double R1 = Rmm, dR1 = 0, R2 = 0, dR2 = 0;
     for (int n = m; n <= N; ++n) {
       double R = R1, dR = dR1;
+      const int i = coefficient_index(n, m);
       if (n > m) {
         // P_n^m = ((2n - 1) t P_(n-1)^m - sqrt((n-1)^2 - m^2) P_(n-2)^m) / sqrt(n^2 - m^2),
-        // and its derivative in t.
-        const double k = 1 / std::sqrt(double(n * n - m * m));
-        const double b = std::sqrt(double((n - 1) * (n - 1) - m * m));
+        // and its derivative in t; the square roots tabulated.
+        const double k = wmm2025::recurrence_k[i], b = wmm2025::recurrence_b[i];
         R = ((2 * n - 1) * t * R1 - b * R2) * k;
         dR = ((2 * n - 1) * (R1 + t * dR1) - b * dR2) * k;
         R2 = R1;
@@ -95,7 +96,6 @@ MagneticElements MagneticModel::field(const Vec3& p, double latitude, double lon
         dR1 = dR;
       }
       if (n == 0) continue;
-      const int i = coefficient_index(n, m);
       const double gc = g_[i] * cm + h_[i] * sm;
       const double gs = g_[i] * sm - h_[i] * cm;
       // dP/dphi' = d(u^m R)/dphi' = u^(m-1) (u^2 dR/dt - m t R); P / u = u^(m-1) R (m >= 1).

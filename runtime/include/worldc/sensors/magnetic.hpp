@@ -76,8 +76,8 @@ const double wmm_valid_from = 2025.0;
 const double wmm_valid_until = 2030.0;
 
 /// The model's coefficients (runtime/src/sensor_wmm2025.cpp, generated from
-/// runtime/data/WMM2025.COF): g_n^m and h_n^m at index n (n + 1) / 2 + m, n = 0..12, m = 0..n
-/// (the degree 0 is zero).
+/// runtime/data/WMM2025.COF by runtime/data/make_wmm_table.py): g_n^m and h_n^m at index
+/// n (n + 1) / 2 + m, n = 0..12, m = 0..n (the degree 0 is zero).
 namespace wmm2025 {
 /// The largest degree and order.
 const int degree = 12;
@@ -91,6 +91,11 @@ extern const double g[coefficient_count];       ///< g_n^m(t0) [nT]
 extern const double h[coefficient_count];       ///< h_n^m(t0) [nT]
 extern const double g_rate[coefficient_count];  ///< dg_n^m/dt [nT/yr]
 extern const double h_rate[coefficient_count];  ///< dh_n^m/dt [nT/yr]
+/// The Schmidt recurrences' constants, for n > m: 1 / sqrt(n^2 - m^2), sqrt((n - 1)^2 - m^2)
+/// (else 0), and, by order, sqrt((2m - 1) / 2m) (1 for m < 2); computed by the generator.
+extern const double recurrence_k[coefficient_count];
+extern const double recurrence_b[coefficient_count];
+extern const double sectoral[degree + 1];
 }  // namespace wmm2025
 
 /**
