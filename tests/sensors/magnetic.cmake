@@ -20,9 +20,13 @@ target_compile_definitions(worldc_sensor_magnetic_tests PRIVATE
 worldc_use_test_pch(worldc_sensor_magnetic_tests)
 gtest_discover_tests(worldc_sensor_magnetic_tests TEST_PREFIX "sensors." DISCOVERY_TIMEOUT 30)
 
+# The driver: C++17 and GoogleTest's headers only to start from the tests' precompiled header (Eigen
+# parsed once: its build, 2.2 to 1.6 s).
 add_executable(magnetic_driver ${CMAKE_CURRENT_SOURCE_DIR}/magnetic_driver.cpp)
-target_link_libraries(magnetic_driver PRIVATE worldc_runtime)
+set_target_properties(magnetic_driver PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_link_libraries(magnetic_driver PRIVATE worldc_runtime GTest::gtest)
 target_compile_options(magnetic_driver PRIVATE -Wall -Wextra -Werror)
+worldc_use_test_pch(magnetic_driver)
 add_test(NAME sensors.magnetic_REFERENCE
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_magnetic.py
           --driver $<TARGET_FILE:magnetic_driver>)
