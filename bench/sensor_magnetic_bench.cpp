@@ -1,5 +1,5 @@
-// worldc::sensors::MagneticModel (WMM2025): each public method once per iteration on a realistic case
-// (an aircraft at 10 km over Europe, mid-2027). The lead wires it into bench/CMakeLists.txt.
+// worldc::sensors::MagneticModel (WMM2025): each public method once per iteration on a realistic
+// case (an aircraft at 10 km over Europe, mid-2027). The lead wires it into bench/CMakeLists.txt.
 #include <worldc/geodesy.hpp>
 #include <worldc/sensors/magnetic.hpp>
 

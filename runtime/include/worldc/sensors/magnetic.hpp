@@ -37,18 +37,22 @@
  *
  * Units: metres, radians, teslas (the model's nanoteslas times 1e-9), decimal years.
  *
- * Accuracy.  Of the implementation: against NOAA's 100 WMM2025 test values (printed to 1e-6 nT and
- * 0.01 deg) within their rounding, and against GeographicLib 2.1's MagneticModel within 1e-9 nT
- * on random points and dates (tests/sensors/, docs/sensor-magnetic.md).  Of the model (technical
- * report): a global RMS error of the main field against the real field of about 140 nT in F and
- * 0.4 deg in D, larger near the magnetic poles (D is undefined where H is small: the report's
- * "blackout zones", H < 2000 nT) and where the crust is strongly magnetised.
+ * Accuracy.  Of the implementation (tests/sensors/, docs/sensor-magnetic.md): against GeographicLib
+ * 2.1's MagneticModel on the same coefficients, within 9e-11 nT on 500 random points and dates
+ * (heights -1 to 850 km) and at the poles; against NOAA's 100 published WMM2025 test values, Y
+ * within their printing (0.5e-6 nT), X within 7.2e-4 nT and Z within 2.2e-6 nT, the published
+ * values' own error (GeographicLib differs from them by the same amounts), D and I within their
+ * printing (0.005 deg).  Of the model: the technical report's error model gives global
+ * uncertainties of the order of 100 to 160 nT in X, Y, Z, H and F and 0.2 to 0.3 deg in D and I;
+ * D is unreliable where H is small, near the magnetic poles (the report's "blackout zones",
+ * H < 2000 nT), and the crustal field makes local errors of several degrees.
  *
  * Not modelled: the crustal field beyond degree 12, the external (magnetospheric, ionospheric)
  * fields and their daily and storm-time variation, the fields of the vehicle itself.  The model is
  * specified from 1 km below to 850 km above the ellipsoid; points outside are computed, not
- * refused (the potential diverges at the Earth's centre).  A date outside [2025.0, 2030.0] (or
- * NaN) gives NaN elements everywhere; the compiler's input checks refuse such dates before.
+ * refused (the potential diverges at the Earth's centre, where the results are NaN).  A date
+ * outside [2025.0, 2030.0] (or NaN) gives NaN elements everywhere; the compiler's input checks
+ * refuse such dates before.
  *
  * No allocation, no static state: a MagneticModel holds its 2 x 91 coefficients at its date.
  **********************************************************************/
