@@ -12,6 +12,7 @@ import pytest
 
 from compiler import emit, pipeline
 from compiler.emit import spell
+from compiler.kinds import sensors
 from compiler.plan import ir as plan_ir
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -105,6 +106,8 @@ def test_every_plan_node_has_a_spelling(tmp_path):
             if isinstance(node, (plan_ir.Call, plan_ir.Store)):
                 name = node.function if isinstance(node, plan_ir.Call) else node.call.function
                 assert name in spell.FUNCTIONS, name
+            elif isinstance(node, plan_ir.Type) and node.name == "sensor":  # a sensor's class: its registry entry
+                assert node.args[1] in sensors.SENSORS[node.args[0]].models, node
             elif isinstance(node, plan_ir.Type) and node.name not in ("wind", "array", "user"):  # user: the header's type
                 assert node.name in spell.TYPES, node.name
             elif isinstance(node, plan_ir.Word):

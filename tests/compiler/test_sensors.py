@@ -123,8 +123,8 @@ def _rows(count: int) -> list[list[float]]:
     rng = np.random.default_rng(20261225)
     rows = []
     for k in range(count):
-        lat = SITE[0] + rng.uniform(-0.15, 0.15)  # within about 15 km of the site
-        lon = SITE[1] + rng.uniform(-0.2, 0.2)
+        lat = SITE[0] + rng.uniform(-0.002, 0.002)  # within about 15 km of the site
+        lon = SITE[1] + rng.uniform(-0.003, 0.003)
         rows.append([k, lat, lon, rng.uniform(400, 3000), rng.uniform(-math.pi, math.pi), rng.uniform(-0.3, 0.3),
                      rng.uniform(-0.5, 0.5), rng.uniform(-50, 200), rng.uniform(-60, 60), rng.uniform(-40, 40),
                      rng.uniform(2025, 2030), rng.uniform(1.7356e9, 1.8934e9)])
