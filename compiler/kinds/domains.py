@@ -49,6 +49,8 @@ def _number(value: float) -> str:
     exponent = math.log10(abs(value))
     if exponent.is_integer() and abs(exponent) >= 3:
         return ("-" if value < 0 else "") + f"1e{int(exponent)}"
+    if float(value).is_integer() and abs(value) < 1e16:  # a date in POSIX seconds, whole
+        return f"{int(value)}"
     return f"{value:g}"
 
 

@@ -678,7 +678,7 @@ const View& World::synchronize(const Inputs& inputs, worldc::Status& status)
     worldc::check_within(inputs.Body.orientation.roll, -1000000.0, 1000000.0, "Body",
                          "orientation.roll", "[-1e6, 1e6] rad", status);
     worldc::check_within(inputs.Sun.utc, -631152000.0, 2524608000.0, "Sun", "utc",
-                         "[-6.31152e+08, 2.52461e+09] s", status);
+                         "[-631152000, 2524608000] s", status);
     if (status.is_ok()) {
         view_.step(inputs);
     }

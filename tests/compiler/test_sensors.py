@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import euler321, run_csv_rows, run_worldc_here
+from conftest import euler321, run_csv, run_csv_rows, run_worldc_here
 
 WORLD = """world sensed
     earth ECEF
@@ -258,3 +258,18 @@ def test_describe_names_each_reading_and_its_unit(tmp_path):
         assert any(line.startswith(f"output  {column}  {unit}  ") for line in lines), column
     assert any(line.startswith("input  Wmm.decimal_year  1  ") for line in lines)
     assert any(line.startswith("input  Sun.utc  s  ") for line in lines)
+
+
+@pytest.mark.parametrize("column, value, domain", [("Wmm.decimal_year", 2030.01, "[2025, 2030]"),
+                                                   ("Wmm.decimal_year", 2024.99, "[2025, 2030]"),
+                                                   ("Sun.utc", 2.6e9, "[-631152000, 2524608000] s")])
+def test_a_date_outside_the_models_validity_is_refused(tmp_path, cache, column, value, domain):
+    """The WMM2025 is valid from 2025.0 to 2030.0, the Almanac's sun from 1950 to 2050: a step outside
+    is refused, naming the sensor and its input, and the world keeps its last valid step."""
+    good = _rows(1)[0]
+    bad = list(good)
+    bad[COLUMNS.index(column)] = value
+    done, _ = run_csv(tmp_path, cache, WORLD, COLUMNS, [good, bad])
+    assert done.returncode == 1, done.stdout[-2000:]
+    element, field = column.split(".", 1)
+    assert f"in.csv:3: error: '{element}' {field} is outside its domain {domain}" in done.stderr, done.stderr
