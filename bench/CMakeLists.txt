@@ -85,3 +85,19 @@ bench_executable(vortex_wake_bench)
 add_executable(history_bench history_bench.cpp)
 target_link_libraries(history_bench PRIVATE worldc_runtime)
 bench_executable(history_bench)
+
+# Sensors (issue 17). The runtime classes' methods, one executable per class (each file has its own
+# BENCHMARK_MAIN): numbers in docs/sensor-camera.md, sensor-magnetic.md, sensor-sun.md,
+# sensor-navaid.md; and each sensor query of the generated approach world (examples/approach.world,
+# which reads examples/approach.terrain) on a synchronized View. Numbers: docs/performance.md.
+foreach(sensor camera magnetic sun navaid terrain)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sensor_${sensor}_bench.cpp)
+    add_executable(sensor_${sensor}_bench sensor_${sensor}_bench.cpp)
+    target_link_libraries(sensor_${sensor}_bench PRIVATE worldc_runtime)
+    bench_executable(sensor_${sensor}_bench)
+  endif()
+endforeach()
+worldc_add_world(bench_approach_world WORLD ${WORLDC_ROOT}/examples/approach.world)
+add_executable(sensor_queries_bench sensor_queries_bench.cpp alloc_count.cpp)
+target_link_libraries(sensor_queries_bench PRIVATE bench_approach_world)
+bench_executable(sensor_queries_bench)
