@@ -5,7 +5,9 @@ Input: RESULTS (default build/bench/results): refueling.json, refueling_lto.json
 (Google Benchmark, JSON, aggregates of repetitions), callgrind.IMPL.out (instructions of 10,000 steps of
 each implementation), callgrind.generated.txt (callgrind_annotate of the generated code), machine.json,
 and the scale benchmark's results.json (default build/bench/scale); the generated code of the refueling
-world the benchmark was built with (build/bench/bench/worldc/refueling/refueling.cpp). Output: the Markdown file and the PNGs.
+world the benchmark was built with (build/bench/bench/worldc/refueling/refueling.cpp); the sections other scripts
+write into RESULTS/sections/ (the refueling world's, and TOP_SECTIONS: the sensors', bench/sensors.py). Output: the
+Markdown file and the PNGs.
 Every number in the document comes from these files; the prose around them is fixed here.
 """
 
@@ -35,6 +37,9 @@ LABEL = {
 PROFILE_STEPS = 10000  # bench/run.sh: --profile=IMPL:10000
 STEP_BEFORE_TYPED_PLAN = 2376  # instructions per step of the generated refueling step on c142a5f's run (#12)
 SUPERLINEAR = 1.15  # a growth exponent above this is flagged
+# Sections in results/sections/ that are top-level (##), placed before the compiler findings; the others
+# belong to the refueling world's section.
+TOP_SECTIONS = ("5-sensors.md",)  # bench/sensors.py
 sys.path.insert(0, str(ROOT))
 from compiler.plan.records import BODY_LIMIT, BLOCK_MEMBERS  # noqa: E402  (how the generated code is split)
 
@@ -263,7 +268,7 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
     add("")
     add("worldc against tf2, KDL and hand-written Eigen on the refueling world; the cost of worldc, of g++ and "
         "of a step for synthetic worlds of 10 to 10,000 frames; wind queries against the number of fields and "
-        "lifting-line steps against the number of stations.")
+        "lifting-line steps against the number of stations; the sensor queries of the approach world.")
     add("")
 
     # -- targets
@@ -483,6 +488,8 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
 
     # -- the sections that other scripts measure and write (bench/reset_memory.sh, bench/campaign.py)
     for section in sorted((results / "sections").glob("*.md")):
+        if section.name in TOP_SECTIONS:
+            continue
         md.extend(section.read_text(encoding="utf-8").rstrip("\n").split("\n"))
         add("")
 
@@ -507,6 +514,12 @@ def write(results: Path, scale_dir: Path, docs: Path) -> None:
     if wind:
         add(wind_aero_section(wind, docs))
         add("")
+
+    # -- sections of their own, not about the refueling world (bench/sensors.py)
+    for name in TOP_SECTIONS:
+        if (results / "sections" / name).exists():
+            md.extend((results / "sections" / name).read_text(encoding="utf-8").rstrip("\n").split("\n"))
+            add("")
 
     add("## Compiler findings")
     add("")

@@ -14,6 +14,7 @@
 #    bench/against.py (worldc build of 10,000 frames against c142a5f's worldc);
 #    bench/wind_fields.py: the turbulence field's synthesis and samples, user-written wind fields;
 #    history_bench and vortex_wake_bench: a delayed query's history, the wake along a path;
+#    sensor_queries_bench and sensor_*_bench: the sensor queries, the sensor classes' methods;
 # 6. bench/reset_memory.sh (10,000 resets, natively and under valgrind), bench/campaign.py (the
 #    refueling simulation's real-time factor, the campaigns' throughput on 1 and 2 workers) and
 #    bench/turn.py (the simulation in a turn with the wake along the tanker's path, at -O2 in
@@ -42,11 +43,19 @@ build=build/bench
 results=$build/results
 mkdir -p "$results"
 
+# The sensor classes' benchmarks that exist (bench/sensor_CLASS_bench.cpp: bench/CMakeLists.txt builds those)
+sensor_benches=""
+for source in bench/sensor_*_bench.cpp; do
+  name=$(basename "$source" .cpp)
+  if [ "$name" != sensor_queries_bench ]; then sensor_benches="$sensor_benches $name"; fi
+done
+
 echo "== configure and build ($build)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" \
   -DWORLDC_BUILD_TESTS=OFF -DWORLDC_BUILD_EXAMPLES=OFF -DWORLDC_BUILD_BENCH=ON >/dev/null
+# shellcheck disable=SC2086
 cmake --build "$build" -j "$jobs" --target refueling_bench refueling_bench_lto wind_aero_bench turbulence_field_bench \
-  wind_fields_bench history_bench vortex_wake_bench >/dev/null
+  wind_fields_bench history_bench vortex_wake_bench sensor_queries_bench $sensor_benches >/dev/null
 
 bench=$build/bench/refueling_bench
 common="--benchmark_repetitions=5 --benchmark_min_time=0.2 --benchmark_enable_random_interleaving=true
@@ -72,6 +81,15 @@ echo "== a delayed query's history, and the wake along the tanker's path"
 # shellcheck disable=SC2086
 "$build/bench/vortex_wake_bench" $common --benchmark_out="$results/vortex_wake.json" >/dev/null
 /usr/bin/python3 bench/history_wake.py "$results"
+
+echo "== sensors: the approach world's sensor queries, and the sensor classes' methods"
+# shellcheck disable=SC2086
+"$build/bench/sensor_queries_bench" $common --benchmark_out="$results/sensor_queries.json" >/dev/null
+for name in $sensor_benches; do
+  # shellcheck disable=SC2086
+  "$build/bench/$name" $common --benchmark_out="$results/${name%_bench}.json" >/dev/null
+done
+/usr/bin/python3 bench/sensors.py "$results"
 
 echo "== instruction counts (callgrind, 10,000 steps each)"
 for impl in generated eigen_expert eigen_runtime kdl tf2; do

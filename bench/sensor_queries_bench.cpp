@@ -8,8 +8,8 @@
 //                       next World's View, so that the terrain ray and the camera see varied cases.
 // sensor_query/runway_image  the runway's outline: its 4 corners in one call (ns per call; the
 //                       report divides by 4 for a point).
-// sensor_query/step     World::synchronize alone over the same table (the inputs' checks, the frames'
-//                       updates and compositions, and the sun's set_time: `utc` is an input).
+// sensor_query/step     World::synchronize alone over the same table (the inputs' checks, the
+//                       frames' updates and compositions, and the sun's set_time: utc is an input).
 //
 // Before timing, every query of every state is checked to be finite (a NaN laser range, a ray that
 // meets no terrain, would time the march to max_range instead of a hit), and no call may allocate:
