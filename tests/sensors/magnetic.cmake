@@ -22,15 +22,15 @@ gtest_discover_tests(worldc_sensor_magnetic_tests TEST_PREFIX "sensors." DISCOVE
 
 # The driver: C++17 and GoogleTest's headers only to start from the tests' precompiled header (Eigen
 # parsed once: its build, 2.2 to 1.6 s).
-add_executable(magnetic_driver ${CMAKE_CURRENT_SOURCE_DIR}/magnetic_driver.cpp)
-set_target_properties(magnetic_driver PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_link_libraries(magnetic_driver PRIVATE worldc_runtime GTest::gtest)
-target_compile_options(magnetic_driver PRIVATE -Wall -Wextra -Werror)
-worldc_use_test_pch(magnetic_driver)
-add_test(NAME sensors.magnetic_REFERENCE
+add_executable(worldc_sensor_magnetic_driver ${CMAKE_CURRENT_SOURCE_DIR}/magnetic_driver.cpp)
+set_target_properties(worldc_sensor_magnetic_driver PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_link_libraries(worldc_sensor_magnetic_driver PRIVATE worldc_runtime GTest::gtest)
+target_compile_options(worldc_sensor_magnetic_driver PRIVATE -Wall -Wextra -Werror)
+worldc_use_test_pch(worldc_sensor_magnetic_driver)
+add_test(NAME sensors.magnetic_test_values
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_magnetic.py
-          --driver $<TARGET_FILE:magnetic_driver>)
-set_tests_properties(sensors.magnetic_REFERENCE PROPERTIES TIMEOUT 60)
+          --driver $<TARGET_FILE:worldc_sensor_magnetic_driver>)
+set_tests_properties(sensors.magnetic_test_values PROPERTIES TIMEOUT 60)
 
 add_test(NAME sensors.magnetic_table
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/runtime/data/make_wmm_table.py --check)

@@ -15,7 +15,7 @@ set_target_properties(worldc_sensor_navaid_driver PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_link_libraries(worldc_sensor_navaid_driver PRIVATE worldc_runtime)
 target_compile_options(worldc_sensor_navaid_driver PRIVATE -Wall -Wextra -Werror)
-add_test(NAME sensors.navaid_REFERENCE
+add_test(NAME sensors.navaid_geographiclib
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_navaid.py
           --driver $<TARGET_FILE:worldc_sensor_navaid_driver>)
-set_tests_properties(sensors.navaid_REFERENCE PROPERTIES TIMEOUT 60)
+set_tests_properties(sensors.navaid_geographiclib PROPERTIES TIMEOUT 60)
