@@ -149,9 +149,9 @@
  * at(): O(N), 2 (N + 1) segments and 2 tails, each a cross product, a
  * square root and two divisions (Lamb-Oseen: and an exp() within 5.64 r_c
  * of the segment's line); docs/vortex-wake.md gives the measured times.
- * Inline except the onset law
- * (runtime/src/wind_vortex_wake.cpp); no heap, no static mutable state, no
- * virtual function.
+ * The sum of at(), the refresh of shed() and the onset law are out of line
+ * (runtime/src/wind_vortex_wake.cpp: a world that holds a wake does not
+ * compile them again); no heap, no static mutable state, no virtual function.
  **********************************************************************/
 
 #ifndef WORLDC_WIND_VORTEX_WAKE_HPP
@@ -280,6 +280,43 @@ inline double vortex_core_factor(VortexProfile profile, double core_radius, doub
   return 1.0 / (r2 + rc2);
 }
 
+/// A node of a VortexWake's history: 120 bytes.
+struct VortexWakeNode {
+  double time;         ///< t_i [s]
+  double circulation;  ///< G0_i [m^2/s]
+  double onset;        ///< T_c* of G0_i and set()'s parameters (normalized)
+  Vec3 core[2];        ///< left, right core at t_i [m, field]
+  Vec3 down;           ///< descent direction, the shedding frame's z [field]
+  Vec3 forward;        ///< flight direction, the shedding frame's x [field]
+};
+
+/// A point of a VortexWake's filaments now, from its refresh: 80 bytes.
+struct VortexWakeState {
+  Vec3 position[2];            ///< left, right core [m, field]
+  double circulation;          ///< G0 f(age) (live: the last shed()'s G) [m^2/s]
+  double segment_circulation;  ///< of the segment to the next point [m^2/s]
+  double inverse_length2[2];   ///< 1 / |segment|^2, 0 for a zero length [1/m^2]
+};
+
+/// The constants of a VortexWake's sum (its profile and core), for the functions below.
+struct VortexWakeCore {
+  VortexProfile profile;
+  double rc2;    ///< r_c^2 [m^2]
+  double scale;  ///< beta / r_c^2 [1/m^2]
+};
+
+/// VortexWake::at()'s sum over both filaments, out of line (runtime/src/wind_vortex_wake.cpp):
+/// `state` holds count + 1 points (the live end last), `tail` the tails' unit directions.
+Vec3 vortex_wake_sum(const Vec3& point, const VortexWakeState* state, std::size_t count,
+                     const Vec3* tail, const VortexWakeCore& core);
+
+/// VortexWake's refresh, out of line: every node's circulation and descended cores at `now`, the
+/// segments' lengths and circulations, the tails' directions; nodes[(head + i) % capacity] is
+/// node i. Returns whether every circulation is zero (a calm wake).
+bool vortex_wake_refresh(const VortexWakeNode* nodes, std::size_t capacity, std::size_t head,
+                         std::size_t count, double now, double spacing, const Vec3* live,
+                         double live_circulation, VortexWakeState* state, Vec3* tail);
+
 /// The wake of a tanker along its path (see the file comment); Nodes >= 1
 /// is the capacity of its history.
 template <std::size_t Nodes>
@@ -389,35 +426,8 @@ public:
     if (!valid_) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     // No history, or no circulation anywhere (a wake switched off by its mass): no sum over segments.
     if (count_ == 0 || calm_) return 0.0 * point;
-    Vec3 total = Vec3::Zero();
-    for (int side = 0; side < 2; ++side) {
-      Vec3 sum = Vec3::Zero();
-      Vec3 r1 = point - state_[0].position[side];
-      Vec3 e1 = unit(r1);
-      {  // the tail, from infinity along tail_[side] to the oldest node
-        const Vec3 c = cross(tail_[side], r1);
-        sum += (state_[0].circulation * core_factor(c.squaredNorm()) *
-                (1.0 - tail_[side].dot(e1))) * c;
-      }
-      for (std::size_t k = 0; k < count_; ++k) {  // segment k -> k + 1 (k + 1 = count_: live)
-        const Vec3 r2 = point - state_[k + 1].position[side];
-        const Vec3 e2 = unit(r2);
-        const double inverse_length2 = state_[k].inverse_length2[side];
-        if (inverse_length2 > 0.0) {
-          const Vec3 c = cross(r1, r2);
-          const double h2 = c.squaredNorm() * inverse_length2;
-          sum += (state_[k].segment_circulation * core_factor(h2) * (r1 - r2).dot(e1 - e2) *
-                  inverse_length2) * c;
-        }
-        r1 = r2;
-        e1 = e2;
-      }
-      if (side == 0)
-        total += sum;
-      else
-        total -= sum;
-    }
-    return total * (1.0 / (4.0 * pi));
+    const VortexWakeCore core = {profile_, core_rc2_, core_scale_};
+    return vortex_wake_sum(point, state_, count_, tail_, core);
   }
 
   /// Stored nodes, 0 to Nodes.
@@ -461,34 +471,12 @@ public:
   bool valid() const { return valid_; }                          ///< the last set() was valid
 
 private:
-  struct Node {       // the history: 120 bytes
-    double time;         ///< t_i [s]
-    double circulation;  ///< G0_i [m^2/s]
-    double onset;        ///< T_c* of G0_i and set()'s parameters (normalized)
-    Vec3 core[2];        ///< left, right core at t_i [m, field]
-    Vec3 down;           ///< descent direction, the shedding frame's z [field]
-    Vec3 forward;        ///< flight direction, the shedding frame's x [field]
-  };
-  struct State {      // at now_, from refresh(): 80 bytes
-    Vec3 position[2];            ///< left, right core [m, field]
-    double circulation;          ///< G0 f(age) (live: the last shed()'s G) [m^2/s]
-    double segment_circulation;  ///< of the segment to the next point [m^2/s]
-    double inverse_length2[2];   ///< 1 / |segment|^2, 0 for a zero length [1/m^2]
-  };
+  typedef VortexWakeNode Node;
+  typedef VortexWakeState State;
 
   static double nan() { return std::numeric_limits<double>::quiet_NaN(); }
   static Vec3 nan3() { return Vec3::Constant(nan()); }
   static bool finite(const Vec3& v) { return is_finite(v(0)) && is_finite(v(1)) && is_finite(v(2)); }
-  /// a x b, written out: MatrixBase::cross() is defined in <Eigen/Geometry>, which this header
-  /// does not include (worldc/types.hpp includes <Eigen/Core> only).
-  static Vec3 cross(const Vec3& a, const Vec3& b) {
-    return Vec3(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
-  }
-  /// r / |r|, 0 for r = 0.
-  static Vec3 unit(const Vec3& r) {
-    const double n = r.norm();
-    return n > 0.0 ? Vec3(r * (1.0 / n)) : Vec3(0.0 * r);
-  }
 
   Node& node(std::size_t i) { return nodes_[(head_ + i) % Nodes]; }
   const Node& node(std::size_t i) const { return nodes_[(head_ + i) % Nodes]; }
@@ -496,15 +484,6 @@ private:
   void core_constants() {
     core_rc2_ = core_radius_ * core_radius_;
     core_scale_ = lamb_oseen_beta / core_rc2_;
-  }
-  /// vortex_core_factor(profile_, core_radius_, h2) with the constants of set().
-  double core_factor(double h2) const {
-    if (profile_ == lamb_oseen) {
-      const double q = core_scale_ * h2;
-      if (q > 40.0) return core_scale_ * (1.0 / q);
-      return core_scale_ * one_minus_exp_over(q);
-    }
-    return 1.0 / (h2 + core_rc2_);
   }
   double onset(double circulation) const {
     return wake_onset_time(decay_, spacing_, circulation, eddy_dissipation_);
@@ -529,46 +508,10 @@ private:
   }
 
   /// Every node's circulation and descended cores at now_, the segments' lengths and
-  /// circulations, the tails' directions.
+  /// circulations, the tails' directions (out of line: vortex_wake_refresh).
   void refresh() {
-    for (std::size_t i = 0; i < count_; ++i) {
-      const Node& n = node(i);
-      const double age = now_ - n.time;
-      const double w0 = vortex_descent_velocity(n.circulation, spacing_);
-      const double age_star = age * std::fabs(w0) / spacing_;
-      double descent = w0 * age, f = 1.0;
-      if (age_star > n.onset) {  // past the onset (never without decay)
-        f = wake_normalized_decay(age_star, n.onset);
-        descent = (w0 < 0.0 ? -spacing_ : spacing_) * wake_normalized_descent(age_star, n.onset);
-      }
-      State& s = state_[i];
-      s.position[0] = n.core[0] + descent * n.down;
-      s.position[1] = n.core[1] + descent * n.down;
-      s.circulation = n.circulation * f;
-    }
-    calm_ = live_circulation_ == 0.0;
-    for (std::size_t i = 0; i < count_; ++i) calm_ = calm_ && state_[i].circulation == 0.0;
-    State& live = state_[count_];
-    live.position[0] = live_[0];
-    live.position[1] = live_[1];
-    live.circulation = live_circulation_;
-    live.segment_circulation = 0.0;
-    live.inverse_length2[0] = live.inverse_length2[1] = 0.0;
-    for (std::size_t k = 0; k < count_; ++k) {
-      State& s = state_[k];
-      s.segment_circulation = 0.5 * (s.circulation + state_[k + 1].circulation);
-      for (int side = 0; side < 2; ++side) {
-        const double l2 = (state_[k + 1].position[side] - s.position[side]).squaredNorm();
-        s.inverse_length2[side] = l2 > 0.0 ? 1.0 / l2 : 0.0;
-      }
-    }
-    for (int side = 0; side < 2; ++side) {
-      if (count_ >= 2 && state_[0].inverse_length2[side] > 0.0)
-        tail_[side] = (state_[1].position[side] - state_[0].position[side]) *
-                      std::sqrt(state_[0].inverse_length2[side]);
-      else
-        tail_[side] = node(0).forward;
-    }
+    calm_ = vortex_wake_refresh(nodes_, Nodes, head_, count_, now_, spacing_, live_, live_circulation_,
+                                state_, tail_);
   }
 
   VortexProfile profile_;
