@@ -180,7 +180,7 @@ double Terrain::gap(const Vec3& p, double& latitude) const {
 }
 
 double Terrain::height_above(const Vec3& p) const {
-  if (!valid_) return nan;
+  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return nan;  // NaN in, NaN out
   double latitude;
   return gap(p, latitude);
 }
@@ -201,37 +201,46 @@ double Terrain::lipschitz(const Vec3& d, double latitude, double g) const {
 }
 
 double Terrain::range(const Vec3& p, const Vec3& direction) const {
-  if (!valid_) return nan;
+  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return nan;
   const double length = direction.norm();
   if (!(length > 0.0 && is_finite(length))) return nan;
   const Vec3 d = direction / length;
   double latitude;
   double g = gap(p, latitude);
-  if (!(g > 0.0)) return g <= 0.0 ? 0.0 : nan;  // on or under the terrain; NaN: p is not finite
-  double below = 0.0, above = nan;              // the last sample above, the first at or under
+  if (!(g > 0.0)) return 0.0;  // on or under the terrain
+  // The last sample above the terrain and the first on or under it, with their gaps.
+  double below = 0.0, above = nan, g_below = g, g_above = 0.0;
   for (int step = 0; step < max_steps; ++step) {
-    const double bound = lipschitz(d, latitude, g);
-    const double ahead = bound > 0.0 ? g / bound : infinity;
+    const double bound = lipschitz(d, latitude, g_below);
+    const double ahead = bound > 0.0 ? g_below / bound : infinity;
     double s = below + larger(ahead, tolerance_);
     if (!(s < max_range_)) s = max_range_;
     g = gap(p + s * d, latitude);
     if (!(g > 0.0)) {
       if (g != g) return nan;
       above = s;
+      g_above = g;
       break;
     }
     if (s == max_range_) return nan;
     below = s;
+    g_below = g;
   }
   if (above != above) return nan;  // past the step bound
   for (int k = 0; k < max_bisections && above - below > tolerance_; ++k) {
     const double middle = 0.5 * (below + above);
-    if (gap(p + middle * d, latitude) > 0.0)
+    g = gap(p + middle * d, latitude);
+    if (g > 0.0) {
       below = middle;
-    else
+      g_below = g;
+    } else {
       above = middle;
+      g_above = g;
+    }
   }
-  return 0.5 * (below + above);
+  // The secant's root within the bracket (g_below > 0 >= g_above): exact for a plane, and never
+  // outside the bracket, which holds a crossing and is at most one tolerance wide.
+  return below + (above - below) * (g_below / (g_below - g_above));
 }
 
 }  // namespace sensors

@@ -36,7 +36,8 @@
  * range (the lidar): the first s >= 0 with g(p + s d) <= 0, d the unit ray
  * direction (the argument is normalised: its length does not matter).  0 when
  * p is on or under the terrain; NaN when the ray meets none within max_range,
- * for a zero or non-finite direction, or past the step bound.  The method: a
+ * for a zero or non-finite direction, or past the step bound (height_above and
+ * range: NaN for a non-finite point).  The method: a
  * conservative march ("sphere tracing", J. C. Hart, "Sphere tracing: a
  * geometric method for the antialiased ray tracing of implicit surfaces", The
  * Visual Computer 12, 1996) on the Lipschitz bound L of g along the ray,
@@ -48,8 +49,9 @@
  * most L per metre), so the march only steps over terrain that the ray enters
  * and leaves within one tolerance.  The first sample with g <= 0 brackets the
  * crossing with the previous one, and bisection narrows the bracket to at most
- * the tolerance; the result is its middle, within tolerance / 2 of a crossing
- * (the first one, but for the sliver above).  The geodetic grid: L = 1 +
+ * the tolerance; the result is the secant's root in that bracket, so within one
+ * tolerance of a crossing (the first one, but for the sliver above), and in
+ * practice far closer (exact to rounding on a plane).  The geodetic grid: L = 1 +
  * |grad E|, the gradient of the elevation in metres per metre bounded from the
  * steepest steps of the grid along latitude and along longitude, the smallest
  * radii of curvature for heights above the lowest node, and the latitude
@@ -60,9 +62,9 @@
  * plane is found in one or two steps, a sphere hit head-on in a few.
  *
  * Accuracy: height_above is exact to rounding (geodetic: geodesy.hpp's
- * nanometres); range within tolerance / 2 of the crossing (measured by
- * tests/sensors/check_terrain.py against closed forms and independent roots,
- * docs/sensor-terrain.md).
+ * nanometres); range within the tolerance of the crossing, measured within
+ * 3e-6 tolerances (1e-7 m) by tests/sensors/check_terrain.py against closed
+ * forms and independent roots (docs/sensor-terrain.md).
  *
  * Not modelled: beam widths and footprints (one ray), multiple returns,
  * reflectivity, noise, biases and lags (the caller's), the Earth's curvature
