@@ -227,6 +227,16 @@ double Terrain::range(const Vec3& p, const Vec3& direction) const {
     g_below = g;
   }
   if (above != above) return nan;  // past the step bound
+  if (above - below > tolerance_) {
+    // Only a step of g / L (longer than the tolerance) lands here, which cannot pass the terrain:
+    // it lands on it but for rounding, and one probe a tolerance back brackets the crossing.
+    const double back = above - tolerance_;
+    g = gap(p + back * d, latitude);
+    if (g > 0.0) {
+      below = back;
+      g_below = g;
+    }
+  }
   for (int k = 0; k < max_bisections && above - below > tolerance_; ++k) {
     const double middle = 0.5 * (below + above);
     g = gap(p + middle * d, latitude);

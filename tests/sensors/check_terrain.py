@@ -15,20 +15,25 @@ Random cases with a fixed seed, in groups, each with its reference:
                  e2 sin^2(lat)), to convergence), E = 0 ranges against the ray-ellipsoid quadratic;
                  sloping geodetic grids: the sampled root of that inverse minus the bilinear elevation
 
+  skims         level rays from afar through the top of a hill, of a grid of a hill, of a geodetic
+                 grid of a hill, 0.5 to 20 m under it: a march whose slope bound is too small steps
+                 over the top (these cases fail when the bound is cut to a tenth)
+
 Tolerances, derived:
   heights: local 1e-9 m (values below 2e4 m, whose ulp is 3.6e-12 m, a few operations); sphere and
     geodetic 1e-8 m (ECEF coordinates of 6.4e6 m have an ulp of 9.3e-10 m; geodesy.hpp's inverse is
     within 6 nm, the reference's iteration within a few ulp).
-  ranges: the march's guarantee, tolerance / 2 (the middle of a bracket at most one tolerance wide),
-    plus the error of deciding g's sign near the crossing: the rounding of g (1e-11 m local, 1e-8 m
-    geodetic) over the rate |dg/ds| >= 0.05 at which the ray enters the terrain (rays that graze
-    more shallowly are not drawn: the crossing is then ill-conditioned for any method), plus the
-    references' own error (1e-12 m bisection): tolerance / 2 + 1e-6 m covers it.
+  ranges: the march's guarantee, one tolerance (the secant's root lies in a bracket at most one
+    tolerance wide that holds the crossing), plus the error of deciding g's sign near the crossing:
+    the rounding of g (1e-11 m local, 1e-8 m geodetic) over the rate |dg/ds| at which the ray enters
+    the terrain, at least 0.05 (1e-3 for the skims; shallower entries are not drawn: the crossing
+    is then ill-conditioned for any method), plus the references' own error (1e-12 m): tolerance +
+    1e-6 m covers it.
   Misses: NaN must agree; rays passing within 0.5 m of the terrain without meeting it, and rays
     whose depth into it stays below 0.5 m along their first chord, are not drawn (either answer is
     within the sliver the march may step over).
 The ray tolerance is drawn per case, log-uniform in [1e-5, 1e-1] m.  Prints the worst error of each
-group relative to its tolerance, and exits 1 beyond it.
+group and its ratio to the tolerance, and exits 1 beyond it.
 """
 
 from __future__ import annotations
@@ -237,7 +242,8 @@ def skims(cases: Cases, count: int) -> None:
         d = unit(np.array([1.0, RNG.uniform(-1e-5, 1e-5), RNG.uniform(-1e-5, 1e-5)]))
         g = lambda s: -(p[2] + s * d[2]) - h(p[0] + s * d[0], p[1] + s * d[1])  # noqa: E731
         tol = ray_tolerance(cases, 12 * width)
-        if not sampled(cases, "skim " + ("grid" if on_grid else "hill"), g, p, d, 12 * width, width / 2000, tol, 1e-6, 1e-3):
+        group = "skim " + ("grid" if on_grid else "hill")
+        if not sampled(cases, group, g, p, d, 12 * width, width / 2000, tol, 1e-6, 1e-3):
             cases.lines.pop()
             cases.lines.pop()
             continue

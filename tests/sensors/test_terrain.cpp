@@ -155,7 +155,8 @@ TEST(Terrain, GeodeticGridAcrossTheAntimeridian) {
   std::vector<double> e(nlat * nlon);
   for (unsigned long j = 0; j < nlon; ++j) e[0 + nlat * j] = e[1 + nlat * j] = 10.0 * j * 0.5;
   Terrain t;
-  t.set_geodetic_grid(e.data(), nlat, nlon, -10.0 * kTerrainDeg, 179.0 * kTerrainDeg, 1.0 * kTerrainDeg, 0.5 * kTerrainDeg);
+  t.set_geodetic_grid(e.data(), nlat, nlon, -10.0 * kTerrainDeg, 179.0 * kTerrainDeg, 1.0 * kTerrainDeg,
+                      0.5 * kTerrainDeg);
   const worldc::Geodetic g = {-9.5 * kTerrainDeg, -179.25 * kTerrainDeg, 100.0};
   EXPECT_NEAR(t.height_above(worldc::ecef_from_geodetic(g)), 100.0 - 17.5, 1e-7);
   const worldc::Geodetic west = {-9.5 * kTerrainDeg, 170.0 * kTerrainDeg, 100.0};  // clamped to 179 E

@@ -37,29 +37,34 @@
  * direction (the argument is normalised: its length does not matter).  0 when
  * p is on or under the terrain; NaN when the ray meets none within max_range,
  * for a zero or non-finite direction, or past the step bound (height_above and
- * range: NaN for a non-finite point).  The method: a
- * conservative march ("sphere tracing", J. C. Hart, "Sphere tracing: a
- * geometric method for the antialiased ray tracing of implicit surfaces", The
- * Visual Computer 12, 1996) on the Lipschitz bound L of g along the ray,
+ * range: NaN for a non-finite point).
+ *
+ * The method: a conservative march ("sphere tracing", J. C. Hart, "Sphere
+ * tracing: a geometric method for the antialiased ray tracing of implicit
+ * surfaces", The Visual Computer 12, 1996) on the Lipschitz bound L of g along
+ * the ray,
  *     |dg/ds| <= L = |d_z| + m |d_horizontal|   (local surfaces; sphere: L = 1)
  * with m the surface's largest slope, fixed by set_*: 0 for a plane,
  * |peak| e^(-1/2) / width for the hill (at r = width), the steepest cell of a
- * grid (from its edge differences).  From a point where g > 0 the step is
- * max(g / L, tolerance): the step g / L cannot pass the terrain (g falls by at
- * most L per metre), so the march only steps over terrain that the ray enters
- * and leaves within one tolerance.  The first sample with g <= 0 brackets the
- * crossing with the previous one, and bisection narrows the bracket to at most
- * the tolerance; the result is the secant's root in that bracket, so within one
- * tolerance of a crossing (the first one, but for the sliver above), and in
- * practice far closer (exact to rounding on a plane).  The geodetic grid: L = 1 +
- * |grad E|, the gradient of the elevation in metres per metre bounded from the
- * steepest steps of the grid along latitude and along longitude, the smallest
- * radii of curvature for heights above the lowest node, and the latitude
- * nearest the pole that the step can reach (so L grows near the poles, where
- * a metre spans more longitude).  The march takes at most max_steps samples
- * and the bisection at most 64; NaN past the march's bound, which a ray that
- * grazes the terrain for more than about max_steps tolerances reaches.  A
- * plane is found in one or two steps, a sphere hit head-on in a few.
+ * grid (from its edge differences).  The geodetic grid: L = 1 + |grad E|, the
+ * elevation's gradient in metres per metre bounded from the grid's steepest
+ * steps along latitude and along longitude, the smallest radii of curvature
+ * for heights above the lowest node, and the latitude nearest the pole that
+ * the step can reach (L grows near the poles, where a metre spans more
+ * longitude).  From a point where g > 0 the step is max(g / L, tolerance):
+ * the step g / L cannot pass the terrain (g falls by at most L per metre), so
+ * the march only steps over terrain that the ray enters and leaves within one
+ * tolerance.  The first sample with g <= 0 brackets the crossing with the
+ * previous one (a step g / L lands under the terrain by rounding only, and a
+ * probe one tolerance back brackets it), bisection narrows the bracket to at
+ * most the tolerance, and the result is the secant's root in that bracket:
+ * within one tolerance of a crossing (the first one, but for the sliver
+ * above), in practice far closer (exact to rounding on a plane).  The march
+ * takes at most max_steps samples, the bisection at most 64; NaN past the
+ * march's bound, which a ray grazing the terrain for more than about
+ * max_steps tolerances reaches.  Samples for a ray 30 deg off the vertical
+ * from 300 m: 3 for a plane, 9 or 10 for a hill or a grid, 19 for a geodetic
+ * grid (its L counts the height's full rate, 1, whatever the direction).
  *
  * Accuracy: height_above is exact to rounding (geodetic: geodesy.hpp's
  * nanometres); range within the tolerance of the crossing, measured within
