@@ -15,21 +15,23 @@ namespace sensors {
 
 const int Terrain::max_steps;
 
+// Named for this source: the tests build the runtime as one unity unit (tests/CMakeLists.txt), in
+// which the anonymous namespaces of all its sources are one.
 namespace {
 
-const double nan = std::numeric_limits<double>::quiet_NaN();
-const double infinity = std::numeric_limits<double>::infinity();
-const double two_pi = 2.0 * pi;
+const double terrain_nan = std::numeric_limits<double>::quiet_NaN();
+const double terrain_infinity = std::numeric_limits<double>::infinity();
+const double terrain_two_pi = 2.0 * pi;
 // The lowest elevation a geodetic grid may hold: its radii of curvature (below) stay positive.
-const double lowest_geodetic = -1e6;
-const int max_bisections = 64;
+const double terrain_lowest_geodetic = -1e6;
+const int terrain_max_bisections = 64;
 
-inline double larger(double a, double b) { return a > b ? a : b; }
-inline double smaller(double a, double b) { return a < b ? a : b; }
+inline double terrain_larger(double a, double b) { return a > b ? a : b; }
+inline double terrain_smaller(double a, double b) { return a < b ? a : b; }
 
 /// The index of the cell holding the fractional node coordinate u, clamped to [0, n - 1], and the
 /// fraction t within it.
-unsigned long cell(double u, unsigned long n, double& t) {
+unsigned long terrain_cell(double u, unsigned long n, double& t) {
   const double last = static_cast<double>(n - 1);
   if (!(u > 0.0)) u = 0.0;  // also NaN: the caller's gap is NaN anyway
   if (u > last) u = last;
@@ -99,9 +101,9 @@ void Terrain::set_grid(const double* elevations, unsigned long nx, unsigned long
   for (unsigned long j = 0; j + 1 < ny; ++j)
     for (unsigned long i = 0; i + 1 < nx; ++i) {
       const double* e = elevations + i + nx * j;
-      const double sx = larger(std::fabs(e[1] - e[0]), std::fabs(e[nx + 1] - e[nx])) / dx;
-      const double sy = larger(std::fabs(e[nx] - e[0]), std::fabs(e[nx + 1] - e[1])) / dy;
-      slope_ = larger(slope_, hypot2(sx, sy));
+      const double sx = terrain_larger(std::fabs(e[1] - e[0]), std::fabs(e[nx + 1] - e[nx])) / dx;
+      const double sy = terrain_larger(std::fabs(e[nx] - e[0]), std::fabs(e[nx + 1] - e[1])) / dy;
+      slope_ = terrain_larger(slope_, hypot2(sx, sy));
     }
 }
 
@@ -121,25 +123,25 @@ void Terrain::set_geodetic_grid(const double* elevations, unsigned long nlat, un
   y0_ = lon0;
   dx_ = dlat;
   dy_ = dlon;
-  lowest_ = infinity;
+  lowest_ = terrain_infinity;
   double along_lat = 0.0, along_lon = 0.0;  // the largest steps [m]
   for (unsigned long j = 0; j < nlon; ++j)
     for (unsigned long i = 0; i < nlat; ++i) {
       const double* e = elevations + i + nlat * j;
       if (!is_finite(*e)) return invalidate();
-      lowest_ = smaller(lowest_, *e);
-      if (i + 1 < nlat) along_lat = larger(along_lat, std::fabs(e[1] - e[0]));
-      if (j + 1 < nlon) along_lon = larger(along_lon, std::fabs(e[nlat] - e[0]));
+      lowest_ = terrain_smaller(lowest_, *e);
+      if (i + 1 < nlat) along_lat = terrain_larger(along_lat, std::fabs(e[1] - e[0]));
+      if (j + 1 < nlon) along_lon = terrain_larger(along_lon, std::fabs(e[nlat] - e[0]));
     }
-  if (!(lowest_ > lowest_geodetic)) return invalidate();
+  if (!(lowest_ > terrain_lowest_geodetic)) return invalidate();
   slope_lat_ = along_lat / dlat;  // [m/rad], divided by the radii in lipschitz()
   slope_lon_ = along_lon / dlon;
 }
 
 void Terrain::set_ray(double tolerance, double max_range) {
   if (!(is_finite(tolerance) && is_finite(max_range) && tolerance > 0.0 && max_range > 0.0)) {
-    tolerance_ = nan;
-    max_range_ = nan;
+    tolerance_ = terrain_nan;
+    max_range_ = terrain_nan;
     return invalidate();
   }
   tolerance_ = tolerance;
@@ -148,7 +150,7 @@ void Terrain::set_ray(double tolerance, double max_range) {
 
 double Terrain::bilinear(double u, double v) const {
   double t, w;
-  const unsigned long i = cell(u, nx_, t), j = cell(v, ny_, w);
+  const unsigned long i = terrain_cell(u, nx_, t), j = terrain_cell(v, ny_, w);
   const double* e = elevations_ + i + nx_ * j;
   return (1.0 - w) * ((1.0 - t) * e[0] + t * e[1]) + w * ((1.0 - t) * e[nx_] + t * e[nx_ + 1]);
 }
@@ -172,15 +174,15 @@ double Terrain::gap(const Vec3& p, double& latitude) const {
     // The longitude within pi of the grid's middle meridian.
     const double half = 0.5 * static_cast<double>(ny_ - 1) * dy_;
     double east = g.longitude - (y0_ + half);
-    east -= two_pi * std::floor((east + pi) / two_pi);
+    east -= terrain_two_pi * std::floor((east + pi) / terrain_two_pi);
     return g.height - bilinear((g.latitude - x0_) / dx_, (east + half) / dy_);
   }
   }
-  return nan;
+  return terrain_nan;
 }
 
 double Terrain::height_above(const Vec3& p) const {
-  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return nan;  // NaN in, NaN out
+  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return terrain_nan;  // NaN in, NaN out
   double latitude;
   return gap(p, latitude);
 }
@@ -194,39 +196,39 @@ double Terrain::lipschitz(const Vec3& d, double latitude, double g) const {
   // a + lowest_ - tolerance, and the latitude moves by at most the step over that meridian radius.
   const double meridian = wgs84::a * (1.0 - wgs84::e2) + lowest_ - tolerance_;
   const double normal = wgs84::a + lowest_ - tolerance_;
-  const double reach = std::fabs(latitude) + larger(g, tolerance_) / meridian;
+  const double reach = std::fabs(latitude) + terrain_larger(g, tolerance_) / meridian;
   const double c = reach < 0.5 * pi ? std::cos(reach) : 0.0;
-  if (!(c > 1e-12)) return slope_lon_ > 0.0 ? infinity : 1.0 + slope_lat_ / meridian;
+  if (!(c > 1e-12)) return slope_lon_ > 0.0 ? terrain_infinity : 1.0 + slope_lat_ / meridian;
   return 1.0 + hypot2(slope_lat_ / meridian, slope_lon_ / (normal * c));
 }
 
 double Terrain::range(const Vec3& p, const Vec3& direction) const {
-  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return nan;
+  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return terrain_nan;
   const double length = direction.norm();
-  if (!(length > 0.0 && is_finite(length))) return nan;
+  if (!(length > 0.0 && is_finite(length))) return terrain_nan;
   const Vec3 d = direction / length;
   double latitude;
   double g = gap(p, latitude);
   if (!(g > 0.0)) return 0.0;  // on or under the terrain
   // The last sample above the terrain and the first on or under it, with their gaps.
-  double below = 0.0, above = nan, g_below = g, g_above = 0.0;
+  double below = 0.0, above = terrain_nan, g_below = g, g_above = 0.0;
   for (int step = 0; step < max_steps; ++step) {
     const double bound = lipschitz(d, latitude, g_below);
-    const double ahead = bound > 0.0 ? g_below / bound : infinity;
-    double s = below + larger(ahead, tolerance_);
+    const double ahead = bound > 0.0 ? g_below / bound : terrain_infinity;
+    double s = below + terrain_larger(ahead, tolerance_);
     if (!(s < max_range_)) s = max_range_;
     g = gap(p + s * d, latitude);
     if (!(g > 0.0)) {
-      if (g != g) return nan;
+      if (g != g) return terrain_nan;
       above = s;
       g_above = g;
       break;
     }
-    if (s == max_range_) return nan;
+    if (s == max_range_) return terrain_nan;
     below = s;
     g_below = g;
   }
-  if (above != above) return nan;  // past the step bound
+  if (above != above) return terrain_nan;  // past the step bound
   if (above - below > tolerance_) {
     // Only a step of g / L (longer than the tolerance) lands here, which cannot pass the terrain:
     // it lands on it but for rounding, and one probe a tolerance back brackets the crossing.
@@ -237,7 +239,7 @@ double Terrain::range(const Vec3& p, const Vec3& direction) const {
       g_below = g;
     }
   }
-  for (int k = 0; k < max_bisections && above - below > tolerance_; ++k) {
+  for (int k = 0; k < terrain_max_bisections && above - below > tolerance_; ++k) {
     const double middle = 0.5 * (below + above);
     g = gap(p + middle * d, latitude);
     if (g > 0.0) {
