@@ -3,6 +3,8 @@
 // ecef_from_geodetic, invalid settings, max_range, the step bound.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <vector>
