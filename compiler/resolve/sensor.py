@@ -53,7 +53,7 @@ def sensor(ctx: Context, entry, decl: syntax.Declaration, index: int) -> model.S
             ctx.sink.error("E352", f"cannot read the terrain grid file '{path.text}': {data or 'not found'}", path.value_span)
             return None
         try:
-            grid = terraingrid.parse_grid(data)
+            grid = terraingrid.parse_terrain_grid(data)
         except terraingrid.GridError as error:
             ctx.sink.error("E352", f"{path.text}:{error.line}:{error.column}: {error.message}", path.value_span)
             return None
