@@ -5,6 +5,8 @@ worldc_add_world(refueling_world WORLD refueling.world)
 worldc_add_world(uav_camera_world WORLD uav_camera.world)
 # An approach through a downburst, a wind field written in C++ (downburst/downburst.hpp).
 worldc_add_world(downburst_world WORLD downburst.world)
+# The sensor example: an ILS approach over a terrain grid (approach.terrain), with a nose camera.
+worldc_add_world(approach_world WORLD approach.world)
 
 add_executable(refueling_demo refueling_demo.cpp)
 target_link_libraries(refueling_demo PRIVATE refueling_world)
@@ -17,3 +19,9 @@ add_executable(refueling_sim
   sim/parameters.cpp)
 target_link_libraries(refueling_sim PRIVATE refueling_world)
 worldc_strict_cxx98(refueling_sim)
+
+# The ILS approach of the sensor example (examples/README-approach.md). tests/sim builds a copy when
+# the examples are not built.
+add_executable(approach_sim approach_sim.cpp)
+target_link_libraries(approach_sim PRIVATE approach_world)
+worldc_strict_cxx98(approach_sim)
