@@ -28,6 +28,24 @@ add_test(NAME sim.refueling_command_line
           ${sim_sources}/refueling.scenario)
 set_tests_properties(sim.refueling_default_run sim.refueling_command_line PROPERTIES TIMEOUT 120)
 
+# The ILS approach of the sensor example (examples/approach_sim.cpp, examples/README-approach.md):
+# the examples' approach_sim when they are built, else a copy on the world compiled here.
+# check_approach.py runs it into a temporary folder and checks its readings against references of its
+# own from the truth columns (numpy), the convergence, the command line and the PNGs of
+# examples/plot_approach.py.
+if(TARGET approach_sim)
+  add_executable(sim_approach ALIAS approach_sim)
+else()
+  worldc_add_world(sim_approach_world WORLD ${sim_sources}/approach.world)
+  add_executable(sim_approach ${sim_sources}/approach_sim.cpp)
+  target_link_libraries(sim_approach PRIVATE sim_approach_world)
+  worldc_strict_cxx98(sim_approach)
+endif()
+add_test(NAME sim.approach
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_approach.py run $<TARGET_FILE:sim_approach>
+          ${sim_sources}/plot_approach.py ${sim_sources}/approach.terrain)
+set_tests_properties(sim.approach PROPERTIES TIMEOUT 60)
+
 # No heap allocation per step: the number of heap calls of a run (counted by count_malloc, loaded with
 # LD_PRELOAD) does not depend on its number of steps. Under AddressSanitizer its library must be loaded
 # first, and count_malloc counts through its allocator's hook.
@@ -44,3 +62,6 @@ endif()
 add_test(NAME sim.refueling_no_heap_per_step
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py heap $<TARGET_FILE:sim_refueling> ${preload})
 set_tests_properties(sim.refueling_no_heap_per_step PROPERTIES TIMEOUT 60)
+add_test(NAME sim.approach_no_heap_per_step
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_approach.py heap $<TARGET_FILE:sim_approach> ${preload})
+set_tests_properties(sim.approach_no_heap_per_step PROPERTIES TIMEOUT 60)
