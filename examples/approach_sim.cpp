@@ -8,8 +8,8 @@
 // Usage: approach_sim [--output DIR] [--utc POSIX_SECONDS] [--decimal-year YEAR] [--duration S]
 //                     [--progress 0|1] [--help]
 // Writes DIR/history.csv (one row per step, 20 Hz) and DIR/summary.txt (key = value). Exit status 0
-// after a run, 1 if the world refuses an input or a file cannot be written, 2 on a bad command line or
-// a run-time parameter the world refuses. The models, the columns and the plots:
+// after a run, 1 if the world refuses an input or a file cannot be written, 2 on a bad command line
+// or a run-time parameter the world refuses. The models, the columns and the plots:
 // examples/README-approach.md.
 #include "approach.hpp"
 
@@ -18,6 +18,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -33,17 +34,18 @@ using worldc::Vec3;
 const double deg = worldc::pi / 180.0;
 const double nT = 1e-9;  // [T]
 
-// ---- The airfield, as examples/approach.world declares it (the world's frames are the truth; these
-// place the aircraft and convert its state, and the summary checks them against the world's queries).
+// ---- The airfield, as examples/approach.world declares it (the world's frames are the truth;
+// these place the aircraft and convert its state, and the summary checks them against the world's
+// queries).
 const double airfield_latitude = 46.24 * deg;
 const double airfield_longitude = 6.11 * deg;
-const double airfield_height = 420.0;            // [m]
-const double runway_heading = 225.0 * deg;       // true, of the Runway frame's x
-const double runway_length = 3900.0;             // [m]
-const double runway_half_width = 22.5;           // [m]
-const double localizer_x = 4200.0;               // [m], on the centreline beyond the stop end
-const double glide_slope_x = 300.0;              // [m], beside the touchdown zone
-const double glide_slope_y = 120.0;              // [m]
+const double airfield_height = 420.0;       // [m]
+const double runway_heading = 225.0 * deg;  // true, of the Runway frame's x
+const double runway_length = 3900.0;        // [m]
+const double runway_half_width = 22.5;      // [m]
+const double localizer_x = 4200.0;          // [m], on the centreline beyond the stop end
+const double glide_slope_x = 300.0;         // [m], beside the touchdown zone
+const double glide_slope_y = 120.0;         // [m]
 const double glide_angle = 3.0 * deg;
 
 // ---- The flight and the autopilot (examples/README-approach.md, "The autopilot").
@@ -63,9 +65,10 @@ const double max_turn_acceleration = 1.0 * deg;  // [rad/s^2]: the roll's rate l
 const double vertical_time_constant = 15.0;      // [s]: height error to vertical speed
 const double min_flight_path = -6.0 * deg;
 const double max_flight_path = 0.0;
-const double flight_path_time_constant = 2.0;    // [s]
-const double max_flight_path_rate = 1.0 * deg;   // [rad/s]
+const double flight_path_time_constant = 2.0;   // [s]
+const double max_flight_path_rate = 1.0 * deg;  // [rad/s]
 
+// clang-format off
 // The runway's corners in Runway axes: the outline that runway_image projects.
 const double corners[4][2] = {
     {0.0, -runway_half_width}, {0.0, runway_half_width},
@@ -89,6 +92,7 @@ const char* const history_columns[] = {
     "corner2_u", "corner2_v", "corner3_u", "corner3_v", "corners_in_view",
     "sun_elevation_deg", "sun_azimuth_deg", "glare_deg",
 };
+// clang-format on
 const std::size_t history_column_count = sizeof(history_columns) / sizeof(history_columns[0]);
 
 // One row of history.csv, filled in column order (no heap).
@@ -103,8 +107,8 @@ public:
         }
         ++size_;
     }
-    // Writes the row (none if out is 0); returns the number of values that are not finite, NaN laser
-    // ranges (no terrain within max_range) among them.
+    // Writes the row (none if out is 0); returns the number of values that are not finite, NaN
+    // laser ranges (no terrain within max_range) among them.
     long write(std::FILE* out) const
     {
         if (size_ != history_column_count) {
@@ -143,7 +147,7 @@ struct Options {
 };
 
 const char* const usage =
-    "usage: approach_sim [--output DIR] [--utc POSIX_SECONDS] [--decimal-year YEAR] [--duration S]\n"
+    "usage: approach_sim [--output DIR] [--utc SECONDS] [--decimal-year YEAR] [--duration S]\n"
     "                    [--progress 0|1] [--help]\n"
     "  --output DIR         results folder (default build/approach-sim): history.csv, summary.txt\n"
     "  --utc SECONDS        the time at the start, POSIX seconds (default 1797348600:\n"
@@ -217,7 +221,8 @@ int parse_command_line(int argc, char** argv, Options& o, std::string& error)
 double days_to_new_year(long year)
 {
     const long y = year - 1;
-    const long days = 365 * (year - 1970) + (y / 4 - y / 100 + y / 400) - (1969 / 4 - 1969 / 100 + 1969 / 400);
+    const long days =
+        365 * (year - 1970) + (y / 4 - y / 100 + y / 400) - (1969 / 4 - 1969 / 100 + 1969 / 400);
     return static_cast<double>(days);
 }
 
@@ -268,17 +273,21 @@ double wrap_pi(double a)  // into [-pi, pi)
     return a - 2.0 * worldc::pi * std::floor((a + worldc::pi) / (2.0 * worldc::pi));
 }
 
-double degrees_0_360(double a) { return (a - 2.0 * worldc::pi * std::floor(a / (2.0 * worldc::pi))) / deg; }
+double degrees_0_360(double a)
+{
+    return (a - 2.0 * worldc::pi * std::floor(a / (2.0 * worldc::pi))) / deg;
+}
 
-// ---- The aircraft: a point mass at constant speed, its state in Runway axes (the level frame at the
-// threshold: x along the landing direction, y right, z down). Its track and flight path are relative
-// to those axes; the attitude given to the world is in the local NED at the aircraft (its own north,
-// which differs from the Runway frame's by the meridians' convergence, about 0.1 deg at 12 km).
+// ---- The aircraft: a point mass at constant speed, its state in Runway axes (the level frame at
+// the threshold: x along the landing direction, y right, z down). Its track and flight path are
+// relative to those axes; the attitude given to the world is in the local NED at the aircraft (its
+// own north, which differs from the Runway frame's by the meridians' convergence, about 0.1 deg at
+// 12 km).
 struct Aircraft {
-    Vec3 p;             // [m], of the reference point (O_Body), in Runway axes
-    double track;       // [rad], from the Runway's x, clockwise seen from above
-    double flight_path; // [rad], up positive, from the Runway's x-y plane
-    double turn_rate;   // [rad/s], d(track)/dt
+    Vec3 p;              // [m], of the reference point (O_Body), in Runway axes
+    double track;        // [rad], from the Runway's x, clockwise seen from above
+    double flight_path;  // [rad], up positive, from the Runway's x-y plane
+    double turn_rate;    // [rad/s], d(track)/dt
 };
 
 Vec3 velocity(const Aircraft& a)
@@ -296,7 +305,8 @@ struct RunwayFrame {
 RunwayFrame runway_frame()
 {
     RunwayFrame f;
-    const worldc::Geodetic g = worldc::geodetic(airfield_latitude, airfield_longitude, airfield_height);
+    const worldc::Geodetic g =
+        worldc::geodetic(airfield_latitude, airfield_longitude, airfield_height);
     f.p_ECEF_Runway = worldc::ecef_from_geodetic(g);
     f.R_ECEF_Runway = worldc::rotation_ecef_from_ned(g.latitude, g.longitude) *
                       worldc::rotation_from_euler321(worldc::euler321(runway_heading, 0.0, 0.0));
@@ -314,7 +324,8 @@ void set_inputs(const RunwayFrame& f, const Aircraft& a, double utc, approach::I
     const Vec3 v_ned = worldc::rotation_ecef_from_ned(g.latitude, g.longitude).transpose() *
                        (f.R_ECEF_Runway * velocity(a));
     true_track = std::atan2(v_ned.y(), v_ned.x());
-    const double path = std::atan2(-v_ned.z(), std::sqrt(v_ned.x() * v_ned.x() + v_ned.y() * v_ned.y()));
+    const double path =
+        std::atan2(-v_ned.z(), std::sqrt(v_ned.x() * v_ned.x() + v_ned.y() * v_ned.y()));
     pitch = path + angle_of_attack;
     roll = std::atan(speed * a.turn_rate / gravity);
     inputs.CarriedNED.position = g;
@@ -333,8 +344,8 @@ struct Statistics {
     double max_bank;
     double max_localizer_last_4km, max_glide_slope_last_4km;  // |deviation| [rad] within 4 km
     double first_threshold_in_view_distance;
-    double max_position_error;   // |in_runway - state| [m]
-    double max_attitude_error;   // |attitude - inputs| [rad]
+    double max_position_error;  // |in_runway - state| [m]
+    double max_attitude_error;  // |attitude - inputs| [rad]
     double min_declination, max_declination;
 };
 
@@ -355,8 +366,9 @@ void reset(Statistics& s)
 
 int fail_status(const char* what, double t, const worldc::Status& status)
 {
-    std::fprintf(stderr, "approach_sim: error at t = %.2f s: the world refuses %s: %s field %s %s%s%s\n",
-                 t, what, status.element(), status.field(), status.what(),
+    std::fprintf(stderr,
+                 "approach_sim: error at t = %.2f s: the world refuses %s: %s field %s %s%s%s\n", t,
+                 what, status.element(), status.field(), status.what(),
                  status.domain()[0] != '\0' ? " " : "", status.domain());
     return 1;
 }
@@ -366,25 +378,29 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
 {
     worldc::Status status;
     approach::Parameters parameters;
-    parameters.Geomagnetism.decimal_year = o.decimal_year != 0.0 ? o.decimal_year : decimal_year_of(o.utc);
+    parameters.Geomagnetism.decimal_year =
+        o.decimal_year != 0.0 ? o.decimal_year : decimal_year_of(o.utc);
     world.reset(parameters, status);
     if (!status.is_ok()) {
-        std::fprintf(stderr, "approach_sim: error: the world refuses its parameter %s.%s = %.6g: %s%s%s\n",
-                     status.element(), status.field(), parameters.Geomagnetism.decimal_year, status.what(),
-                     status.domain()[0] != '\0' ? " " : "", status.domain());
+        std::fprintf(stderr,
+                     "approach_sim: error: the world refuses its parameter %s.%s = %.6g: %s%s%s\n",
+                     status.element(), status.field(), parameters.Geomagnetism.decimal_year,
+                     status.what(), status.domain()[0] != '\0' ? " " : "", status.domain());
         return 2;
     }
     const RunwayFrame frame = runway_frame();
     const Vec3 localizer_site(localizer_x, 0.0, 0.0);
     const Vec3 glide_slope_site(glide_slope_x, glide_slope_y, 0.0);
 
-    // The start: on the extended centreline's right, above the glide path, on the course, descending
-    // at the glide angle.
+    // The start: on the extended centreline's right, above the glide path, on the course,
+    // descending at the glide angle.
     Aircraft a;
     {
-        const double horizontal = std::sqrt((glide_slope_x + start_distance) * (glide_slope_x + start_distance) +
-                                            (start_lateral - glide_slope_y) * (start_lateral - glide_slope_y));
-        a.p = Vec3(-start_distance, start_lateral, -(horizontal * std::tan(glide_angle) + start_above_path));
+        const double horizontal =
+            std::sqrt((glide_slope_x + start_distance) * (glide_slope_x + start_distance) +
+                      (start_lateral - glide_slope_y) * (start_lateral - glide_slope_y));
+        a.p = Vec3(-start_distance, start_lateral,
+                   -(horizontal * std::tan(glide_angle) + start_above_path));
         a.track = 0.0;
         a.flight_path = -glide_angle;
         a.turn_rate = 0.0;
@@ -445,24 +461,25 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
         sun_azimuth = sun.azimuth();
         const double magnetic_heading = true_track - declination;
 
-        // ---- The autopilot: the deviations as displacements, at the antennas' horizontal distances
-        // (an ILS/DME's), into a lateral and a vertical speed, then a track and a flight path.
+        // ---- The autopilot: the deviations as displacements, at the antennas' horizontal
+        // distances (an ILS/DME's), into a lateral and a vertical speed, then a track and a flight
+        // path.
         const Vec3 to_localizer = a.p - localizer_site;
         const Vec3 to_glide_slope = a.p - glide_slope_site;
-        const double localizer_distance = std::sqrt(to_localizer.x() * to_localizer.x() +
-                                                    to_localizer.y() * to_localizer.y());
+        const double localizer_distance =
+            std::sqrt(to_localizer.x() * to_localizer.x() + to_localizer.y() * to_localizer.y());
         const double glide_slope_distance = std::sqrt(to_glide_slope.x() * to_glide_slope.x() +
                                                       to_glide_slope.y() * to_glide_slope.y());
-        const double lateral_estimate = localizer_distance * std::tan(localizer);     // right +
+        const double lateral_estimate = localizer_distance * std::tan(localizer);         // right +
         const double above_path_estimate = glide_slope_distance * std::tan(glide_slope);  // above +
         const double horizontal_speed = speed * std::cos(a.flight_path);
         const double lateral_speed_cmd = clamp(-lateral_estimate / lateral_time_constant,
                                                -horizontal_speed * std::sin(max_intercept),
                                                horizontal_speed * std::sin(max_intercept));
         track_cmd = std::asin(lateral_speed_cmd / horizontal_speed);
-        flight_path_cmd = clamp(-glide_angle - std::asin(clamp(above_path_estimate /
-                                                                (speed * vertical_time_constant), -1.0, 1.0)),
-                                min_flight_path, max_flight_path);
+        const double descent_cmd =
+            std::asin(clamp(above_path_estimate / (speed * vertical_time_constant), -1.0, 1.0));
+        flight_path_cmd = clamp(-glide_angle - descent_cmd, min_flight_path, max_flight_path);
 
         // ---- The statistics and the row.
         const double distance = -a.p.x();
@@ -485,17 +502,19 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
         }
         stats.max_bank = std::max(stats.max_bank, std::fabs(roll));
         if (distance < 4000.0) {
-            stats.max_localizer_last_4km = std::max(stats.max_localizer_last_4km, std::fabs(localizer));
-            stats.max_glide_slope_last_4km = std::max(stats.max_glide_slope_last_4km, std::fabs(glide_slope));
+            stats.max_localizer_last_4km =
+                std::max(stats.max_localizer_last_4km, std::fabs(localizer));
+            stats.max_glide_slope_last_4km =
+                std::max(stats.max_glide_slope_last_4km, std::fabs(glide_slope));
         }
         if (threshold.in_view && stats.first_threshold_in_view_distance < 0.0) {
             stats.first_threshold_in_view_distance = distance;
         }
         stats.max_position_error = std::max(stats.max_position_error, (in_runway - a.p).norm());
-        stats.max_attitude_error = std::max(stats.max_attitude_error,
-                                            std::max(std::fabs(wrap_pi(attitude.yaw - true_track)),
-                                                     std::max(std::fabs(attitude.pitch - pitch),
-                                                              std::fabs(attitude.roll - roll))));
+        stats.max_attitude_error = std::max(
+            stats.max_attitude_error,
+            std::max(std::fabs(wrap_pi(attitude.yaw - true_track)),
+                     std::max(std::fabs(attitude.pitch - pitch), std::fabs(attitude.roll - roll))));
         stats.min_declination = std::min(stats.min_declination, declination);
         stats.max_declination = std::max(stats.max_declination, declination);
         if (!worldc::is_finite(laser)) {
@@ -558,9 +577,10 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
         stats.nan_count += row.write(history);
 
         if (o.progress != 0 && t >= next_progress) {
-            std::printf("t = %5.1f s  distance %6.0f m  height %5.1f m  localizer %+6.3f deg  "
-                        "glide slope %+6.3f deg  radar %6.1f m  glare %5.1f deg\n",
-                        t, distance, height, localizer / deg, glide_slope / deg, radar, glare / deg);
+            std::printf(
+                "t = %5.1f s  distance %6.0f m  height %5.1f m  localizer %+6.3f deg  "
+                "glide slope %+6.3f deg  radar %6.1f m  glare %5.1f deg\n",
+                t, distance, height, localizer / deg, glide_slope / deg, radar, glare / deg);
             next_progress += 10.0;
         }
 
@@ -577,12 +597,12 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
             break;
         }
 
-        // ---- One step of the aircraft: the turn rate toward the track command (limited in rate and
-        // in its change), the flight path toward its command (a first-order lag, rate-limited), then the
-        // position along the velocity (the midpoint of the step's track and flight path).
+        // ---- One step of the aircraft: the turn rate toward the track command (limited in rate
+        // and in its change), the flight path toward its command (a first-order lag, rate-limited),
+        // then the position along the velocity (the midpoint of the step's track and flight path).
         const Aircraft before = a;
-        const double turn_rate_cmd = clamp(track_gain * wrap_pi(track_cmd - a.track), -max_turn_rate,
-                                           max_turn_rate);
+        const double turn_rate_cmd =
+            clamp(track_gain * wrap_pi(track_cmd - a.track), -max_turn_rate, max_turn_rate);
         a.turn_rate += clamp(turn_rate_cmd - a.turn_rate, -max_turn_acceleration * dt,
                              max_turn_acceleration * dt);
         a.track = wrap_pi(a.track + a.turn_rate * dt);
@@ -612,13 +632,15 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
     std::fprintf(s, "final_localizer_deg = %.17g\n", localizer / deg);
     std::fprintf(s, "final_glide_slope_deg = %.17g\n", glide_slope / deg);
     std::fprintf(s, "max_abs_localizer_last_4km_deg = %.17g\n", stats.max_localizer_last_4km / deg);
-    std::fprintf(s, "max_abs_glide_slope_last_4km_deg = %.17g\n", stats.max_glide_slope_last_4km / deg);
+    std::fprintf(s, "max_abs_glide_slope_last_4km_deg = %.17g\n",
+                 stats.max_glide_slope_last_4km / deg);
     std::fprintf(s, "final_radar_altitude = %.17g\n", radar);
     std::fprintf(s, "min_radar_altitude = %.17g\n", stats.min_radar);
     std::fprintf(s, "min_radar_altitude_distance = %.17g\n", stats.min_radar_distance);
     std::fprintf(s, "min_radar_altitude_time = %.17g\n", stats.min_radar_time);
     std::fprintf(s, "min_radar_altitude_beyond_3km = %.17g\n", stats.min_radar_far);
-    std::fprintf(s, "min_radar_altitude_beyond_3km_distance = %.17g\n", stats.min_radar_far_distance);
+    std::fprintf(s, "min_radar_altitude_beyond_3km_distance = %.17g\n",
+                 stats.min_radar_far_distance);
     std::fprintf(s, "laser_no_return_steps = %ld\n", stats.nan_laser);
     std::fprintf(s, "declination_deg = %.17g\n", declination / deg);
     std::fprintf(s, "declination_min_deg = %.17g\n", stats.min_declination / deg);
@@ -658,7 +680,8 @@ int main(int argc, char** argv)
         return 2;
     }
     if (!make_directories(o.output)) {
-        std::fprintf(stderr, "approach_sim: cannot create the output directory %s\n", o.output.c_str());
+        std::fprintf(stderr, "approach_sim: cannot create the output directory %s\n",
+                     o.output.c_str());
         return 1;
     }
     approach::World world;
@@ -666,7 +689,8 @@ int main(int argc, char** argv)
     std::FILE* summary = open_output(o.output, "summary.txt");
     int result = history != 0 && summary != 0 ? 0 : 1;
     if (result == 0) {
-        static char history_buffer[1 << 16];  // static: it outlives the stream; no allocation per write
+        static char
+            history_buffer[1 << 16];  // static: it outlives the stream; no allocation per write
         std::setvbuf(history, history_buffer, _IOFBF, sizeof(history_buffer));
         result = fly(o, world, history, summary);
     }
