@@ -198,6 +198,10 @@ int parse_command_line(int argc, char** argv, Options& o, std::string& error)
             return 2;
         }
         if (key == "--utc") {
+            if (std::fabs(v) > 1e11) {  // beyond 3000 years; the sun refuses outside 1950 to 2050
+                error = std::string("--utc: '") + text + "' is beyond +-1e11 s";
+                return 2;
+            }
             o.utc = v;
         } else if (key == "--decimal-year") {
             o.decimal_year = v;

@@ -359,7 +359,8 @@ def check_convergence(h: dict[str, np.ndarray], s: dict[str, str]) -> None:
 def check_command_line(sim: str, tmp: Path) -> None:
     """Errors exit with 2 (1 for an input the world refuses) and a message; the options act."""
     for args, status, words in ((["--bogus", "1"], 2, "unknown option"), (["--utc", "abc"], 2, "not a finite"),
-                                (["--progress", "2"], 2, "not 0 or 1"), (["--duration"], 2, "needs a value"),
+                                (["--progress", "2"], 2, "not 0 or 1"), (["--utc", "1e300"], 2, "beyond"),
+                                (["--duration"], 2, "needs a value"),
                                 (["--duration", "-1"], 2, ">= 0"),
                                 (["--decimal-year", "2031"], 2, "refuses its parameter Geomagnetism.decimal_year"),
                                 (["--utc", "4e9", "--decimal-year", "2027"], 1, "Sun field utc")):
