@@ -61,10 +61,9 @@ PIXEL_TOL = 1e-6       # [px], within 45 deg of the camera's axis
 RELATIVE_PIXEL_TOL = 1e-4  # beyond, where the pixels run to 1e14 px near z = 0
 FIELD_TOL = 1e-6       # [nT]
 GLARE_TOL = 1e-6       # [deg]: through the sun's elevation and azimuth, written in degrees
-# The runtime's stated accuracy, within tolerance / 2 of the crossing, and the positions' rounding: the
-# error is seen up to 4.9995 mm (and biased: +3.0 mm on average, the march's last step landing just
-# above the surface, so that the bracket's middle lies beyond the crossing).
-LASER_TOL = TERRAIN_TOLERANCE / 2 + 1e-6
+# The runtime's stated accuracy (worldc/sensors/terrain.hpp): within the ray's tolerance of the
+# crossing. Measured here within 1e-10 m (the secant's root in the last bracket, on a bilinear cell).
+LASER_TOL = TERRAIN_TOLERANCE
 
 # ---- The approach's bounds (examples/README-approach.md).
 FINAL_LOCALIZER = 0.01   # [deg]
