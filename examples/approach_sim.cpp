@@ -13,6 +13,7 @@
 // examples/README-approach.md.
 #include "approach.hpp"
 
+#include "sim/csv_row.hpp"
 #include "worldc/geodesy.hpp"
 #include "worldc/rotation.hpp"
 
@@ -96,46 +97,7 @@ const char* const history_columns[] = {
 const std::size_t history_column_count = sizeof(history_columns) / sizeof(history_columns[0]);
 
 // One row of history.csv, filled in column order (no heap).
-class Row {
-public:
-    Row() : size_(0) {}
-    void clear() { size_ = 0; }
-    void add(double v)
-    {
-        if (size_ < history_column_count) {
-            values_[size_] = v;
-        }
-        ++size_;
-    }
-    // Writes the row (none if out is 0); returns the number of values that are not finite, NaN
-    // laser ranges (no terrain within max_range) among them.
-    long write(std::FILE* out) const
-    {
-        if (size_ != history_column_count) {
-            std::fprintf(stderr, "approach_sim: internal error: %lu values for %lu columns\n",
-                         static_cast<unsigned long>(size_),
-                         static_cast<unsigned long>(history_column_count));
-            std::abort();
-        }
-        long bad = 0;
-        for (std::size_t i = 0; i < size_; ++i) {
-            if (!worldc::is_finite(values_[i])) {
-                ++bad;
-            }
-            if (out != 0) {
-                std::fprintf(out, i == 0 ? "%.17g" : ",%.17g", values_[i]);
-            }
-        }
-        if (out != 0) {
-            std::fputc('\n', out);
-        }
-        return bad;
-    }
-
-private:
-    double values_[history_column_count];
-    std::size_t size_;
-};
+typedef sim::CsvRow<history_column_count> Row;
 
 // ---- The command line.
 struct Options {
@@ -423,7 +385,7 @@ int fly(const Options& o, approach::World& world, std::FILE* history, std::FILE*
     }
     Statistics stats;
     reset(stats);
-    Row row;
+    Row row("approach_sim", "%.17g");
     approach::Inputs inputs;
     const char* end_reason = "duration";
     double t = 0.0;

@@ -21,6 +21,7 @@
 #include "refueling.hpp"
 
 #include "sim/aero.hpp"
+#include "sim/csv_row.hpp"
 #include "sim/models.hpp"
 #include "sim/parameters.hpp"
 
@@ -80,51 +81,8 @@ const char* const history_columns[] = {
 };
 const std::size_t history_column_count = sizeof(history_columns) / sizeof(history_columns[0]);
 
-// One row of history.csv, filled in column order.
-class Row {
-public:
-    Row() : size_(0) {}
-    void clear() { size_ = 0; }
-    void add(double v)
-    {
-        if (size_ < history_column_count) {
-            values_[size_] = v;
-        }
-        ++size_;
-    }
-    void add(const Vec3& v)
-    {
-        add(v.x());
-        add(v.y());
-        add(v.z());
-    }
-    // Writes the row to out (none if 0); returns the number of values that are not finite.
-    long write(std::FILE* out) const
-    {
-        if (size_ != history_column_count) {
-            std::fprintf(stderr, "refueling_sim: internal error: %lu history values for %lu columns\n",
-                         static_cast<unsigned long>(size_), static_cast<unsigned long>(history_column_count));
-            std::abort();
-        }
-        long bad = 0;
-        for (std::size_t i = 0; i < size_; ++i) {
-            if (!worldc::is_finite(values_[i])) {
-                ++bad;
-            }
-            if (out != 0) {
-                std::fprintf(out, i == 0 ? "%.10g" : ",%.10g", values_[i]);
-            }
-        }
-        if (out != 0) {
-            std::fputc('\n', out);
-        }
-        return bad;
-    }
-
-private:
-    double values_[history_column_count];
-    std::size_t size_;
-};
+// One row of history.csv, filled in column order (no heap).
+typedef sim::CsvRow<history_column_count> Row;
 
 // The extremes the summary reports.
 struct Statistics {
@@ -538,7 +496,7 @@ int fly(const sim::Parameters& p, refueling::World& world, refueling::World& pro
     }
     Statistics stats;
     reset(stats);
-    Row row;
+    Row row("refueling_sim", "%.10g");
     sim::AeroLoads loads;
     const long last_step = static_cast<long>(std::floor(p.duration / dt + 0.5));
     long printed_second = -1;

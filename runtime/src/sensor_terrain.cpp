@@ -19,8 +19,10 @@ const int Terrain::max_steps;
 // which the anonymous namespaces of all its sources are one.
 namespace {
 
-const double terrain_nan = std::numeric_limits<double>::quiet_NaN();
-const double terrain_infinity = std::numeric_limits<double>::infinity();
+// Functions, not constants: numeric_limits is not a constant expression in C++98, and a constant
+// initialised at run time is mutable state (runtime_no_heap_no_mutable_state).
+double terrain_nan() { return std::numeric_limits<double>::quiet_NaN(); }
+double terrain_infinity() { return std::numeric_limits<double>::infinity(); }
 const double terrain_two_pi = 2.0 * pi;
 // The lowest elevation a geodetic grid may hold: its radii of curvature (below) stay positive.
 const double terrain_lowest_geodetic = -1e6;
@@ -123,7 +125,7 @@ void Terrain::set_geodetic_grid(const double* elevations, unsigned long nlat, un
   y0_ = lon0;
   dx_ = dlat;
   dy_ = dlon;
-  lowest_ = terrain_infinity;
+  lowest_ = terrain_infinity();
   double along_lat = 0.0, along_lon = 0.0;  // the largest steps [m]
   for (unsigned long j = 0; j < nlon; ++j)
     for (unsigned long i = 0; i < nlat; ++i) {
@@ -140,8 +142,8 @@ void Terrain::set_geodetic_grid(const double* elevations, unsigned long nlat, un
 
 void Terrain::set_ray(double tolerance, double max_range) {
   if (!(is_finite(tolerance) && is_finite(max_range) && tolerance > 0.0 && max_range > 0.0)) {
-    tolerance_ = terrain_nan;
-    max_range_ = terrain_nan;
+    tolerance_ = terrain_nan();
+    max_range_ = terrain_nan();
     return invalidate();
   }
   tolerance_ = tolerance;
@@ -178,11 +180,11 @@ double Terrain::gap(const Vec3& p, double& latitude) const {
     return g.height - bilinear((g.latitude - x0_) / dx_, (east + half) / dy_);
   }
   }
-  return terrain_nan;
+  return terrain_nan();
 }
 
 double Terrain::height_above(const Vec3& p) const {
-  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return terrain_nan;  // NaN in, NaN out
+  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return terrain_nan();  // NaN in, NaN out
   double latitude;
   return gap(p, latitude);
 }
@@ -198,37 +200,37 @@ double Terrain::lipschitz(const Vec3& d, double latitude, double g) const {
   const double normal = wgs84::a + lowest_ - tolerance_;
   const double reach = std::fabs(latitude) + terrain_larger(g, tolerance_) / meridian;
   const double c = reach < 0.5 * pi ? std::cos(reach) : 0.0;
-  if (!(c > 1e-12)) return slope_lon_ > 0.0 ? terrain_infinity : 1.0 + slope_lat_ / meridian;
+  if (!(c > 1e-12)) return slope_lon_ > 0.0 ? terrain_infinity() : 1.0 + slope_lat_ / meridian;
   return 1.0 + hypot2(slope_lat_ / meridian, slope_lon_ / (normal * c));
 }
 
 double Terrain::range(const Vec3& p, const Vec3& direction) const {
-  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return terrain_nan;
+  if (!(valid_ && is_finite(p(0) + p(1) + p(2)))) return terrain_nan();
   const double length = direction.norm();
-  if (!(length > 0.0 && is_finite(length))) return terrain_nan;
+  if (!(length > 0.0 && is_finite(length))) return terrain_nan();
   const Vec3 d = direction / length;
   double latitude;
   double g = gap(p, latitude);
   if (!(g > 0.0)) return 0.0;  // on or under the terrain
   // The last sample above the terrain and the first on or under it, with their gaps.
-  double below = 0.0, above = terrain_nan, g_below = g, g_above = 0.0;
+  double below = 0.0, above = terrain_nan(), g_below = g, g_above = 0.0;
   for (int step = 0; step < max_steps; ++step) {
     const double bound = lipschitz(d, latitude, g_below);
-    const double ahead = bound > 0.0 ? g_below / bound : terrain_infinity;
+    const double ahead = bound > 0.0 ? g_below / bound : terrain_infinity();
     double s = below + terrain_larger(ahead, tolerance_);
     if (!(s < max_range_)) s = max_range_;
     g = gap(p + s * d, latitude);
     if (!(g > 0.0)) {
-      if (g != g) return terrain_nan;
+      if (g != g) return terrain_nan();
       above = s;
       g_above = g;
       break;
     }
-    if (s == max_range_) return terrain_nan;
+    if (s == max_range_) return terrain_nan();
     below = s;
     g_below = g;
   }
-  if (above != above) return terrain_nan;  // past the step bound
+  if (above != above) return terrain_nan();  // past the step bound
   if (above - below > tolerance_) {
     // Only a step of g / L (longer than the tolerance) lands here, which cannot pass the terrain:
     // it lands on it but for rounding, and one probe a tolerance back brackets the crossing.
