@@ -86,7 +86,12 @@ def sources(plan, folder: Path) -> list[Path]:
     files = emit.emit_world(plan)
     files["main.cpp"] = emit.emit_driver(plan)
     emit.write_files(folder, files)
-    return [folder / n for n in sorted(files) if n.endswith(".cpp")] + sorted((ROOT / "runtime" / "src").glob("*.cpp"))
+    runtime = sorted((ROOT / "runtime" / "src").glob("*.cpp"))
+    # The sensors' sources only for a world with sensors (one unit: what the world does not call is
+    # compiled for nothing; the refueling world has none).
+    if not plan.sensors:
+        runtime = [path for path in runtime if not path.name.startswith("sensor_")]
+    return [folder / n for n in sorted(files) if n.endswith(".cpp")] + runtime
 
 
 def inputs(plan, path: Path, steps: int) -> None:
