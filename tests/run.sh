@@ -26,13 +26,15 @@ at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: d
 mkdir -p build
 log=build/sanitize.log
 outside_log=build/outside.log
+cross_log=build/cross.log
 packages_log=build/packages.log
 first_log=build/packages-first.log
 # Written when the rest of the packages is present (with apt's exit status) and when the C++ build is
 # done (with its status).
 packages=build/.packages-status
+cross_packages=build/.cross-packages-status
 built=build/.build-status
-rm -f "$packages" "$built"
+rm -f "$packages" "$cross_packages" "$built"
 # put STATUS FILE: FILE holds STATUS, whole (written aside, then renamed), for wait_for.
 put() { echo "$1" >"$2.part" && mv "$2.part" "$2"; }
 # wait_for FILE PID: until FILE exists, or PID (its writer) is gone; then FILE's status, 1 without it.
@@ -70,15 +72,22 @@ cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Release -DWORLDC_SANITIZE=addres
   -DCMAKE_CXX_FLAGS_RELEASE=-Og >"$log" 2>&1 || { cat "$log"; exit 1; }
 if $quick; then
   put 0 "$packages"
+  put 0 "$cross_packages"
   installer=$$
 else
-  (status=0; .ci/setup-debian --tests --no-update >"$packages_log" 2>&1 || status=$?; put "$status" "$packages") &
+  # The other processors' compilers first (the cross tests wait for them alone), then the rest.
+  (status=0
+   .ci/setup-debian --tests-cross --no-update >"$packages_log" 2>&1 || status=$?
+   put "$status" "$cross_packages"
+   [ "$status" = 0 ] && { .ci/setup-debian --tests --no-update >>"$packages_log" 2>&1 || status=$?; }
+   put "$status" "$packages") &
   installer=$!
 fi
 # The build runs at low priority in the background while pytest, which keeps one core busy, runs in
-# the foreground; its output goes to the log, shown if it fails. Beside them, once every package is present and at the lowest priority (the last tests wait for
-# the build, not for these): the tests that need neither the build nor pytest (the outside project of
-# tests/cmake, built from scratch three times, and the other processors of tests/cross).
+# the foreground; its output goes to the log, shown if it fails. Beside them, at the lowest priority
+# (the last tests wait for the build, not for these): the tests that need neither the build nor
+# pytest, the outside project of tests/cmake (built from scratch three times) from the start, and the
+# other processors of tests/cross once their compilers are installed.
 at "the C++ tests build in the background"
 (
   status=0
@@ -88,13 +97,24 @@ at "the C++ tests build in the background"
 ) &
 lane=$!
 if ! $quick; then
+  # The outside project needs only the C++ build's packages, present now: it starts at once and uses
+  # the cores that the package installs and the tests' waits leave idle; the other processors' test
+  # starts when their compilers are present.
   (
-    wait_for "$packages" "$installer" || exit 1
-    at "outside-project and other-processor tests (ctest -L 'fresh-build|cross')" >"$outside_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -L "fresh-build|cross" >>"$outside_log" 2>&1 || exit 1
-    at "outside-project and other-processor tests done" >>"$outside_log"
+    status=0
+    at "outside-project tests (ctest -L fresh-build)" >"$outside_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L fresh-build >>"$outside_log" 2>&1 || status=1
+    at "outside-project tests done" >>"$outside_log"
+    exit "$status"
   ) &
   outside=$!
+  (
+    wait_for "$cross_packages" "$installer" || exit 1
+    at "other-processor tests (ctest -L cross)" >"$cross_log"
+    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L cross >>"$cross_log" 2>&1 || exit 1
+    at "other-processor tests done" >>"$cross_log"
+  ) &
+  cross=$!
 fi
 
 if $quick; then
@@ -131,7 +151,13 @@ if ! $quick; then
     grep -E "^== |Test +#|tests passed" "$outside_log" || true
   else
     cat "$outside_log" 2>/dev/null || true
-    failed="$failed outside-project-or-cross"
+    failed="$failed outside-project"
+  fi
+  if wait "$cross"; then
+    grep -E "^== |Test +#|tests passed" "$cross_log" || true
+  else
+    cat "$cross_log" "$packages_log" 2>/dev/null || true
+    failed="$failed cross"
   fi
 fi
 at "done"
