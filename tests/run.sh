@@ -21,6 +21,9 @@ case "${1:-}" in
   *) echo "usage: tests/run.sh [--quick]" >&2; exit 2 ;;
 esac
 jobs=$(nproc 2>/dev/null || echo 2)
+# The packages of a fresh machine unpack without a sync per file (.ci/setup-debian): 5 to 10 s of the
+# suite's 6 minutes on a brand-new Debian 12.
+export WORLDC_DPKG_UNSAFE_IO=1
 start=$(date +%s)
 at() { echo "== $1 (at $(($(date +%s) - start)) s)"; }  # where the time goes: docs/test-time.md
 mkdir -p build

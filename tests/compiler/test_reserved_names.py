@@ -275,7 +275,7 @@ def test_a_query_named_like_a_generated_identifier_is_refused(tmp_path):
 
 
 @pytest.mark.compiles
-@pytest.mark.parametrize("example", ("refueling", "uav_camera"))
+@pytest.mark.parametrize("example", ("refueling", "approach"))
 def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_path, example):
     """Every identifier of an example's generated code and driver (its aero factories, grid data, members,
     typedefs, the driver's locals) that `check` accepts, as a query name and as a frame name in the same
@@ -287,7 +287,7 @@ def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_pat
     files = emit.emit_world(plan)
     files["main.cpp"] = emit.emit_driver(plan)
     words = set().union(*(re.findall(r"\b[A-Za-z][A-Za-z0-9_]*\b", t) for t in files.values()))
-    declared = set(re.findall(r"^(?:frame|wind|aero|surface|query)\s+(\w+)", text, re.M))
+    declared = set(re.findall(r"^(?:frame|wind|aero|surface|camera|magnetic_model|sun|station|terrain|query)\s+(\w+)", text, re.M))
     subject = re.search(r"^frame\s+(\w+)", text, re.M).group(1)
     names = sorted(n for n in words if _accepted(n) and n not in declared)
     assert len(names) > 200
@@ -295,13 +295,13 @@ def test_queries_and_frames_named_like_the_generated_identifiers_compile(tmp_pat
     for kind in ("query", "frame"):
         if kind == "query":
             extra = [f"query {n} = pose of {subject} relative_to RootFrame in {subject}" for n in names]
-            extra = [line for n, line in zip(names, extra) if not n.startswith(("make_aero_", "grid_"))]  # refused
+            extra = [line for n, line in zip(names, extra) if not n.startswith(("make_aero_", "grid_", "terrain_"))]  # refused
         else:
             extra = [line for n in names for line in (f"frame {n} : {subject}", "    position cartesian input")]
         world = f"{example}_{kind}"
         path = tmp_path / f"{world}.world"
         path.write_text(text.replace(f"world {example}", f"world {world}", 1) + "\n" + "\n".join(extra) + "\n")
-        for data in (ROOT / "examples").glob("*.grid"):
+        for data in [*(ROOT / "examples").glob("*.grid"), *(ROOT / "examples").glob("*.terrain")]:
             (tmp_path / data.name).write_bytes(data.read_bytes())
         code, _, err = run_cli("build", str(path), "-o", str(tmp_path / world))
         assert code == 0, err[:3000]
