@@ -100,13 +100,13 @@ at "the C++ tests build in the background"
 ) &
 lane=$!
 if ! $quick; then
-  # The outside project needs only the C++ build's packages, present now: it starts at once and uses
-  # the cores that the package installs and the tests' waits leave idle; the other processors' test
-  # starts when their compilers are present.
+  # The outside project needs only the C++ build's packages, present now: it starts at once, at the
+  # build's priority (at the lowest, it waited for every other test and then ran its serial parts alone
+  # at the end); the other processors' test starts when their compilers are present.
   (
     status=0
     at "outside-project tests (ctest -L fresh-build)" >"$outside_log"
-    nice -n 19 ctest --test-dir build/sanitize --output-on-failure -L fresh-build >>"$outside_log" 2>&1 || status=1
+    nice -n 10 ctest --test-dir build/sanitize --output-on-failure -L fresh-build >>"$outside_log" 2>&1 || status=1
     at "outside-project tests done" >>"$outside_log"
     exit "$status"
   ) &
