@@ -75,6 +75,10 @@ station Gs : Runway
     model       glide_slope
     glide_angle 2.8 deg
 
+station Tacan : Body                        # air to air: the station rides on the aircraft
+    model              tacan
+    magnetic_variation -1 deg
+
 terrain Ground : Site
     model     hill
     height    -100 m
@@ -93,6 +97,8 @@ query radial    = radial of Body by Vor
 query range     = slant_range of Body by Vor
 query loc       = localizer_deviation of Body by Loc
 query gs        = glide_slope_deviation of Body by Gs
+query tacan_bearing = radial of Target by Tacan
+query tacan_range   = slant_range of Target by Tacan
 query height    = height_above_terrain of Body by Ground
 query lidar     = terrain_range of Ned by Ground
 """
@@ -220,6 +226,19 @@ def test_the_radio_aids_measure_from_their_stations(flown):
         x, y, z = r_runway.T @ (p - runway)
         assert math.isclose(float(got["loc"]), math.atan2(y, -x), abs_tol=1e-12)
         assert math.isclose(float(got["gs"]), math.atan2(-z, math.hypot(x, y)) - math.radians(2.8), abs_tol=1e-12)
+
+
+def test_an_air_to_air_tacan_measures_from_the_aircraft_that_carries_it(flown):
+    """A TACAN on the moving Body: the bearing of Target in the NED of the station's own WGS-84 position
+    (O_Body, which moves every step), less its variation, and their distance."""
+    rows, out = flown
+    for row, got in zip(rows, out):
+        p, r_body, _ = _pose(row)
+        target = p + r_body @ np.array(row[7:10])
+        lat, lon = row[1:3]  # O_Body is O_Ned: the station's geodetic position is the row's
+        n, e, _ = ned_axes(lat, lon).T @ (target - p)
+        assert math.isclose(float(got["tacan_bearing"]), (math.atan2(e, n) + math.radians(1)) % (2 * math.pi), abs_tol=1e-12)
+        assert math.isclose(float(got["tacan_range"]), np.linalg.norm(row[7:10]), rel_tol=1e-12)
 
 
 def _hill(x: float, y: float) -> float:
