@@ -13,7 +13,7 @@
 // examples/README-approach.md.
 #include "approach.hpp"
 
-#include "sim/csv_row.hpp"
+#include "sim/output.hpp"
 #include "worldc/geodesy.hpp"
 #include "worldc/rotation.hpp"
 
@@ -205,21 +205,6 @@ double decimal_year_of(double utc)
     const double start = days_to_new_year(year) * 86400.0;
     const double end = days_to_new_year(year + 1) * 86400.0;
     return static_cast<double>(year) + (utc - start) / (end - start);
-}
-
-// mkdir -p.
-bool make_directories(const std::string& path)
-{
-    for (std::string::size_type i = 1; i <= path.size(); ++i) {
-        if (i == path.size() || path[i] == '/') {
-            const std::string prefix = path.substr(0, i);
-            if (::mkdir(prefix.c_str(), 0777) != 0 && errno != EEXIST) {
-                return false;
-            }
-        }
-    }
-    struct stat info;
-    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
 }
 
 std::FILE* open_output(const std::string& dir, const char* name)
@@ -645,7 +630,7 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "approach_sim: error: %s\n", error.c_str());
         return 2;
     }
-    if (!make_directories(o.output)) {
+    if (!sim::make_directories(o.output)) {
         std::fprintf(stderr, "approach_sim: cannot create the output directory %s\n",
                      o.output.c_str());
         return 1;

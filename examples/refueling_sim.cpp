@@ -21,7 +21,7 @@
 #include "refueling.hpp"
 
 #include "sim/aero.hpp"
-#include "sim/csv_row.hpp"
+#include "sim/output.hpp"
 #include "sim/models.hpp"
 #include "sim/parameters.hpp"
 
@@ -174,21 +174,6 @@ const double path_wake_node_interval = 0.25;  // [s]
 const int path_wake_nodes = 60;               // the duration's node intervals, flown before t = 0
 const double far_grid_spacing = 10.0;    // [m]
 const double near_grid_spacing = 2.0;    // [m]
-
-// mkdir -p.
-bool make_directories(const std::string& path)
-{
-    for (std::string::size_type i = 1; i <= path.size(); ++i) {
-        if (i == path.size() || path[i] == '/') {
-            const std::string prefix = path.substr(0, i);
-            if (::mkdir(prefix.c_str(), 0777) != 0 && errno != EEXIST) {
-                return false;
-            }
-        }
-    }
-    struct stat info;
-    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
-}
 
 std::FILE* open_output(const std::string& dir, const char* name)
 {
@@ -863,7 +848,7 @@ int main(int argc, char** argv)
         const int result = fly(p, world, probe, 0, 0, 0, stdout, stderr);
         return result != 0 ? result : (std::fflush(stdout) == 0 ? 0 : 1);
     }
-    if (!make_directories(p.output)) {
+    if (!sim::make_directories(p.output)) {
         std::fprintf(stderr, "refueling_sim: cannot create the output directory %s\n", p.output.c_str());
         return 1;
     }

@@ -1,16 +1,36 @@
-// One row of a simulation's history.csv, filled in column order with no heap: the refueling and the
-// approach simulations' rows (examples/refueling_sim.cpp, examples/approach_sim.cpp).
-#ifndef EXAMPLES_SIM_CSV_ROW_HPP
-#define EXAMPLES_SIM_CSV_ROW_HPP
+// What the refueling and the approach simulations share to write their results
+// (examples/refueling_sim.cpp, examples/approach_sim.cpp): the output folder, and one row of
+// history.csv, filled in column order with no heap.
+#ifndef EXAMPLES_SIM_OUTPUT_HPP
+#define EXAMPLES_SIM_OUTPUT_HPP
 
 #include "worldc/numeric.hpp"
 #include "worldc/types.hpp"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace sim {
+
+// mkdir -p: false if the folder cannot be made.
+inline bool make_directories(const std::string& path)
+{
+    for (std::string::size_type i = 1; i <= path.size(); ++i) {
+        if (i == path.size() || path[i] == '/') {
+            const std::string prefix = path.substr(0, i);
+            if (::mkdir(prefix.c_str(), 0777) != 0 && errno != EEXIST) {
+                return false;
+            }
+        }
+    }
+    struct stat info;
+    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
 
 // Columns: the number of columns; `program` names the simulation in the message of a row of another
 // length (a bug of the simulation, never of its input); `format` prints one value ("%.10g").
@@ -67,4 +87,4 @@ private:
 
 }  // namespace sim
 
-#endif  // EXAMPLES_SIM_CSV_ROW_HPP
+#endif  // EXAMPLES_SIM_OUTPUT_HPP
