@@ -12,14 +12,12 @@ import json
 import sys
 from pathlib import Path
 
+import sections
+
 
 def _medians(path: Path) -> dict[str, dict]:
     data = json.loads(path.read_text())
     return {b["run_name"]: b for b in data["benchmarks"] if b.get("aggregate_name") == "median"}, data["context"]
-
-
-def _ns(b: dict) -> float:
-    return b["cpu_time"] * {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
 
 
 def section(results: Path) -> str:
@@ -34,8 +32,8 @@ def section(results: Path) -> str:
              "| samples | record, each step | read between two samples (search, lerp, slerp) | read at a sample's time |",
              "| ---: | ---: | ---: | ---: |"]
     for n in (7, 1002):
-        lines.append(f"| {n} | {_ns(history[f'history/push/{n}']):.1f} ns | {_ns(history[f'history/read/{n}']):.0f} ns "
-                     f"| {_ns(history[f'history/exact/{n}']):.0f} ns |")
+        push, read, exact = (sections.ns(history[f"history/{what}/{n}"]) for what in ("push", "read", "exact"))
+        lines.append(f"| {n} | {push:.1f} ns | {read:.0f} ns | {exact:.0f} ns |")
     lines += ["", "A step records each delayed query's value once (its undelayed query's cost, plus this copy); a read "
               "is a binary search, log2(samples) steps, then one interpolation.", "",
               "**The wake along the tanker's path** (`worldc::wind::VortexWake`): 61 points (a receiver's 60 lifting-line "
@@ -45,8 +43,8 @@ def section(results: Path) -> str:
               "| ---: | ---: | ---: | ---: | ---: | ---: |"]
     for n in (40, 120, 240):
         hb, lo, shed = wake[f"wake/at/{n}/0"], wake[f"wake/at/{n}/1"], wake[f"wake/shed/{n}/0"]
-        lines.append(f"| {n} | {n * 0.25:g} s | {_ns(hb) / 1e3:.1f} µs | {hb['per_segment'] * 1e9:.1f} ns | "
-                     f"{_ns(lo) / 1e3:.1f} µs | {_ns(shed) / 1e3:.2f} µs |")
+        lines.append(f"| {n} | {n * 0.25:g} s | {sections.ns(hb) / 1e3:.1f} µs | {hb['per_segment'] * 1e9:.1f} ns | "
+                     f"{sections.ns(lo) / 1e3:.1f} µs | {sections.ns(shed) / 1e3:.2f} µs |")
     per = wake["wake/at/40/0"]["per_segment"] * 1e9
     lines += ["", f"The cost is linear in the nodes, {per:.1f} ns per point and segment. The refueling world's "
               "`TankerPathWake` keeps 15 s (61 nodes): about half the 120-node row, some 50 µs a step for the lifting "
@@ -54,16 +52,5 @@ def section(results: Path) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str]) -> int:
-    if len(argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    results = Path(argv[1])
-    out = results / "sections" / "4-history-wake.md"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(section(results), encoding="utf-8")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(sections.main(sys.argv, "4-history-wake.md", section, __doc__))

@@ -14,6 +14,8 @@ import json
 import sys
 from pathlib import Path
 
+import sections
+
 # The approach world's sensor queries (examples/approach.world), in its order: what each computes, and
 # the runtime call the generated View function makes (generated/approach/approach.cpp).
 QUERIES = (
@@ -76,10 +78,6 @@ def _medians(path: Path) -> tuple[dict[str, dict], dict, int]:
     return runs, data["context"], reps
 
 
-def _ns(b: dict) -> float:
-    return b["cpu_time"] * {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
-
-
 def _cell(v: float) -> str:
     return f"{v:,.0f}" if v >= 100 else f"{v:.1f}"
 
@@ -111,30 +109,30 @@ def section(results: Path) -> str:
         b = q.get(name)
         if b is None:
             continue
-        lines.append(f"| `{name}` | {what} | {call} | {_cell(_ns(b))} | {100 * b.get('cv', 0.0):.1f}% |")
+        lines.append(f"| `{name}` | {what} | {call} | {_cell(sections.ns(b))} | {100 * b.get('cv', 0.0):.1f}% |")
     step = q.get("step")
     if step:
         lines.append(f"| step | `World::synchronize`: the inputs' checks, the frames' updates and compositions, "
-                     f"`Sun::set_time` | | {_cell(_ns(step))} | {100 * step.get('cv', 0.0):.1f}% |")
+                     f"`Sun::set_time` | | {_cell(sections.ns(step))} | {100 * step.get('cv', 0.0):.1f}% |")
     lines += ["", (f"No call allocates (the `allocs_per_call` counters: at most {allocs:g}" if allocs == 0 else
                    f"**Some calls allocate** (the `allocs_per_call` counters: up to {allocs:g}") +
               "; the executable also checks every query of every state, finite values and no allocation, "
               "before timing)."]
     notes = []
     if "radial" in q and "dme" in q:
-        ratio = _ns(q["radial"]) / _ns(q["dme"])
-        notes.append(f"`radial` ({_cell(_ns(q['radial']))} ns) costs {ratio:.0f} times `dme` "
-                     f"({_cell(_ns(q['dme']))} ns): `Station::radial` takes the station's and the aircraft's "
+        ratio = sections.ns(q["radial"]) / sections.ns(q["dme"])
+        notes.append(f"`radial` ({_cell(sections.ns(q['radial']))} ns) costs {ratio:.0f} times `dme` "
+                     f"({_cell(sections.ns(q['dme']))} ns): `Station::radial` takes the station's and the aircraft's "
                      "ECEF positions and finds the station's NED frame from its geodetic coordinates at each call. "
                      "Here the station's frame `VortacSite` is that NED frame (`orientation ned`, fixed), and the "
                      "View already holds the aircraft's position in its axes (for `dme`): the radial would be the "
                      "atan2 of its east and north components less the variation.")
     if "field" in q and "field_in_body" in q:
         notes.append(f"The two magnetic queries each evaluate the degree-12 model at the same point "
-                     f"({_cell(_ns(q['field']))} and {_cell(_ns(q['field_in_body']))} ns): a world that asks "
+                     f"({_cell(sections.ns(q['field']))} and {_cell(sections.ns(q['field_in_body']))} ns): a world that asks "
                      "for both pays for the model twice per step.")
     if "sun" in q and "glare" in q:
-        text = (f"`glare` costs as much as `sun` ({_cell(_ns(q['glare']))} against {_cell(_ns(q['sun']))} ns): "
+        text = (f"`glare` costs as much as `sun` ({_cell(sections.ns(q['glare']))} against {_cell(sections.ns(q['sun']))} ns): "
                 "both call `Sun::seen_from` of the point alone, which converts it to geodetic coordinates for "
                 "an elevation and an azimuth; `glare` uses only the direction, and `sun`'s point is the origin "
                 "of `CarriedNED`, whose NED frame the View holds.")
@@ -143,25 +141,25 @@ def section(results: Path) -> str:
             sun_runs, _, _ = _medians(sun_path)
             if "sun/seen_from" in sun_runs and "sun/seen_from_ned" in sun_runs:
                 text += (f" With that frame given, `seen_from(p, R_ecef_ned)` costs "
-                         f"{_cell(_ns(sun_runs['sun/seen_from_ned']))} ns against "
-                         f"{_cell(_ns(sun_runs['sun/seen_from']))} (the runtime's benchmark below).")
+                         f"{_cell(sections.ns(sun_runs['sun/seen_from_ned']))} ns against "
+                         f"{_cell(sections.ns(sun_runs['sun/seen_from']))} (the runtime's benchmark below).")
         notes.append(text)
     if "runway_image" in q and "threshold_image" in q:
-        per_point = _ns(q["runway_image"]) / 4
-        notes.append(f"`runway_image` costs {_cell(per_point)} ns per point against {_cell(_ns(q['threshold_image']))} "
+        per_point = sections.ns(q["runway_image"]) / 4
+        notes.append(f"`runway_image` costs {_cell(per_point)} ns per point against {_cell(sections.ns(q['threshold_image']))} "
                      "ns for a point the world declares: each point given at the call is checked against its "
                      "domain (three `check_within` calls, in a loop before the projections) and rotated into the "
                      "camera's axes.")
     if "laser_range" in q and "radar_altitude" in q:
-        notes.append(f"`laser_range` marches along the ray over the grid ({_cell(_ns(q['laser_range']))} ns, the "
+        notes.append(f"`laser_range` marches along the ray over the grid ({_cell(sections.ns(q['laser_range']))} ns, the "
                      f"mean over the table's {states} states), where `radar_altitude` reads one bilinear height "
-                     f"({_cell(_ns(q['radar_altitude']))} ns).")
+                     f"({_cell(sections.ns(q['radar_altitude']))} ns).")
     sun_path = results / "sensor_sun.json"
     if step and sun_path.exists():
         sun_runs, _, _ = _medians(sun_path)
         if "sun/set_time" in sun_runs:
-            notes.append(f"Of the step's {_cell(_ns(step))} ns, `Sun::set_time` takes about "
-                         f"{_cell(_ns(sun_runs['sun/set_time']))} (the runtime's benchmark below): `utc` is an "
+            notes.append(f"Of the step's {_cell(sections.ns(step))} ns, `Sun::set_time` takes about "
+                         f"{_cell(sections.ns(sun_runs['sun/set_time']))} (the runtime's benchmark below): `utc` is an "
                          "input, so the sun is recomputed at every step; the magnetic model's coefficients "
                          "(`set_date`) are computed at each reset, its `decimal_year` being a parameter.")
     for note in notes:
@@ -179,9 +177,9 @@ def section(results: Path) -> str:
         known = {name for name, _ in methods}
         for name, what in methods:
             if name in runs:
-                rows.append(f"| {what} | {_cell(_ns(runs[name]))} |")
+                rows.append(f"| {what} | {_cell(sections.ns(runs[name]))} |")
         for name in sorted(set(runs) - known):
-            rows.append(f"| `{name}` | {_cell(_ns(runs[name]))} |")
+            rows.append(f"| `{name}` | {_cell(sections.ns(runs[name]))} |")
     if rows:
         lines += ["", "**The runtime classes' methods** (`bench/sensor_CLASS_bench.cpp`, each on its own case: "
                   "docs/sensor-camera.md, sensor-magnetic.md, sensor-sun.md and sensor-navaid.md describe them), "
@@ -191,16 +189,5 @@ def section(results: Path) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str]) -> int:
-    if len(argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    results = Path(argv[1])
-    out = results / "sections" / "5-sensors.md"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(section(results), encoding="utf-8")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(sections.main(sys.argv, "5-sensors.md", section, __doc__))

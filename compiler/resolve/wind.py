@@ -120,7 +120,8 @@ def model_parameters(ctx: Context, decl: syntax.Declaration, props: dict, spec, 
 MAX_WAKE_NODES = 100_000  # 20 MB of nodes, and a sum over 200,000 segments for each point
 
 
-def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -> model.WindParameter | None:
+def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, owner: str) -> model.WindParameter | None:
+    """One parameter's value from its property line; `owner` names the declaration ("wind 'W'")."""
     args = prop.args
     key = prop.name.text
     first = args[0] if args else None
@@ -129,7 +130,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         return None
     if isinstance(first, syntax.Word) and first.text == "input":
         if not parameter.input:
-            ctx.sink.error("E311", f"'{key}' of {wind} is a constant; it cannot be an input", first.span)
+            ctx.sink.error("E311", f"'{key}' of {owner} is a constant; it cannot be an input", first.span)
             return None
         if len(args) > 1:
             ctx.sink.error("E311", f"unexpected '{text(args[1])}' after 'input'", args[1].span)
@@ -138,7 +139,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
     if isinstance(first, syntax.Word) and first.text == "parameter":
         # A run-time parameter: fixed during a run, chosen per run (World::reset), its default after the word.
         if parameter.shape in ("word", "file") or parameter.fixed:
-            ctx.sink.error("E311", f"'{key}' of {wind} is chosen at compile time; it cannot be a parameter", first.span)
+            ctx.sink.error("E311", f"'{key}' of {owner} is chosen at compile time; it cannot be a parameter", first.span)
             return None
         if len(args) == 1:
             ctx.sink.error("E311", f"'parameter' needs the default after it, e.g. '{key} parameter {_example(parameter)}'", first.span)
@@ -146,7 +147,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         if isinstance(args[1], syntax.Word) and args[1].text in ("input", "parameter"):
             ctx.sink.error("E311", f"the default of a parameter is a value, not '{args[1].text}'", args[1].span)
             return None
-        default = _wind_parameter(ctx, syntax.Property(prop.name, args[1:], prop.span), parameter, wind)
+        default = _wind_parameter(ctx, syntax.Property(prop.name, args[1:], prop.span), parameter, owner)
         if default is None:
             return None
         return model.WindParameter(key, "parameter", default.values, default.text, prop.name.span, first.span)
@@ -154,7 +155,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         if len(args) != 1 or not isinstance(first, syntax.Word):
             ctx.sink.error("E311", f"'{key}' names one frame: {parameter.meaning}", first.span)
             return None
-        if not ctx.frame_ref(first, f"'{key}' of {wind}"):
+        if not ctx.frame_ref(first, f"'{key}' of {owner}"):
             return None
         return model.WindParameter(key, "frame", None, first.text, prop.name.span, first.span)
     if parameter.shape == "word":
@@ -182,7 +183,7 @@ def _wind_parameter(ctx: Context, prop: syntax.Property, parameter, wind: str) -
         return model.WindParameter(key, "constant", tuple(e.number.value for e in numbers), None, prop.name.span, first.span)
     if parameter.shape == "vector":
         components = (("x", parameter.unit), ("y", parameter.unit), ("z", parameter.unit))
-        values = ctx.values(list(args), prop.name, components, f"{key} of {wind}", allow_input=False)
+        values = ctx.values(list(args), prop.name, components, f"{key} of {owner}", allow_input=False)
         if values is False or not _in_domain(ctx, values, parameter, key, first.span):
             return None
         return model.WindParameter(key, "constant", values, None, prop.name.span, first.span)

@@ -152,7 +152,8 @@ SECTIONS = "worldc-sections 1\nunits m deg\n0 -5 0 1 0\n0 5 0 1 0\n"
 TERRAIN = "worldc-terrain-grid 1\naxes local\norigin 0 0\nspacing 10 10\nsize 2 2\n1\n2\n3\n4\n"
 
 
-def _constant(parameter: wind_models.Parameter) -> str:
+def _constant(parameter: wind_models.Parameter, file: str = GRID.name) -> str:
+    """A valid constant of the parameter; `file`: the file a `file` parameter names."""
     if parameter.shape == "word":
         return parameter.words[0]
     if parameter.shape == "integer":
@@ -160,7 +161,7 @@ def _constant(parameter: wind_models.Parameter) -> str:
     if parameter.shape == "integers":  # a turbulence field's grid, its smallest
         return "(4, 4, 4)"
     if parameter.shape == "file":
-        return f'"{TERRAIN_GRID if parameter.meaning.startswith("the terrain") else GRID.name}"'
+        return f'"{file}"'
     if parameter.shape == "frame":  # a wake shed by the moving frame A
         return "A"
     unit = "" if parameter.unit == "dimensionless" else " " + next(iter(UNITS[parameter.unit]))
@@ -197,7 +198,7 @@ def _sensor_variants():
                 given = tuple(group) + spec.optional()
                 for chosen in [None] + [p for p in given if spec.parameter(p).input]:
                     lines = [f"{keyword} Z : {frame}", f"    model {spec.name}"]
-                    lines += [f"    {p} " + ("input" if p == chosen else _constant(spec.parameter(p))) for p in given]
+                    lines += [f"    {p} " + ("input" if p == chosen else _constant(spec.parameter(p), TERRAIN_GRID)) for p in given]
                     yield f"sensor-{keyword}-{spec.name}-{index}-{chosen or 'constant'}", "\n".join(lines) + "\n"
 
 

@@ -21,11 +21,6 @@ namespace sensors {
 template <class At, class In>
 class MagneticFieldAt {
  public:
-  MagneticFieldAt() : elements_(), xyz_(Vec3::Zero()) {
-    elements_.ned = Vec3::Zero();
-    elements_.ecef = Vec3::Zero();
-    elements_.declination = elements_.inclination = elements_.horizontal = elements_.total = 0.0;
-  }
   /// `xyz`: the field's vector in In axes [T].
   MagneticFieldAt(const MagneticElements& elements, const Vec3& xyz)
       : elements_(elements), xyz_(xyz) {}

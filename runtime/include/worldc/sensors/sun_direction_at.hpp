@@ -24,10 +24,6 @@ namespace sensors {
 template <class At, class In>
 class SunDirectionAt {
  public:
-  SunDirectionAt() : seen_(), xyz_(Vec3::Zero()) {
-    seen_.ecef = Vec3::Zero();
-    seen_.elevation = seen_.azimuth = 0.0;
-  }
   /// `xyz`: the unit vector toward the sun in In axes.
   SunDirectionAt(const SunSeen& seen, const Vec3& xyz) : seen_(seen), xyz_(xyz) {}
 
